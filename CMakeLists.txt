@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(anthroplan VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+# core: shared vocabulary (poses, errors, rng). Header-mostly.
+add_library(anthroplan_core lib/core/error.cpp)
+target_include_directories(anthroplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_link_libraries(anthroplan_core PUBLIC Eigen3::Eigen)
+
+# geometry: shapes, meshes and their files, the exact CGAL backend (the only place that includes CGAL).
+add_library(anthroplan_geometry lib/geometry/shape.cpp lib/geometry/mesh_io.cpp lib/geometry/exact_geometry.cpp)
+target_link_libraries(anthroplan_geometry PUBLIC anthroplan_core PRIVATE CGAL::CGAL)
+
+# model: figures from URDF/SRDF, forward kinematics, Jacobians.
+add_library(anthroplan_model lib/model/figure.cpp lib/model/urdf_loader.cpp lib/model/kinematics.cpp)
+target_link_libraries(anthroplan_model PUBLIC anthroplan_geometry PRIVATE PkgConfig::URDFDOM)
+
+# collision: the collision world; exact and fast queries, clearance (the only place that includes Embree).
+add_library(anthroplan_collision lib/collision/collision_world.cpp lib/collision/sphere_cover.cpp
+  lib/collision/environment_geometry.cpp)
+target_link_libraries(anthroplan_collision PUBLIC anthroplan_model PRIVATE embree Threads::Threads)
+
+# scene: environments, planning-scene / request / problem YAML.
+add_library(anthroplan_scene lib/scene/yaml_reader.cpp lib/scene/planning_scene.cpp
+  lib/scene/problem.cpp)
+target_link_libraries(anthroplan_scene PUBLIC anthroplan_collision PRIVATE yaml-cpp)
+
+# cli: the anthroplan command.
+add_executable(anthroplan lib/cli/main.cpp lib/cli/check_command.cpp)
+target_link_libraries(anthroplan PRIVATE anthroplan_scene)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,38 @@
+/// The anthroplan command: `anthroplan <command> [options]`.
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/check_command.h"
+
+namespace {
+
+void usage(std::ostream& out) {
+  out << "usage: anthroplan <command> [options]\n\n"
+         "commands:\n"
+         "  check PROBLEM.yaml                      is the problem's start and goal valid?\n"
+         "  check --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml\n"
+         "                                          the same for a published problem set\n\n"
+         "Run 'anthroplan <command> --help' for a command's options.\n"
+         "Exit status: 0 success, 1 a negative answer (invalid start/goal), 2 bad input.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  if (command == "--help" || command == "-h" || command == "help") {
+    usage(std::cout);
+    return 0;
+  }
+  if (command == "check") return anthroplan::cli::check_command(args);
+  std::cerr << "anthroplan: unknown command '" << command << "'\n";
+  usage(std::cerr);
+  return 2;
+}

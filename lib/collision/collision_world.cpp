@@ -1,0 +1,295 @@
+#include "collision/collision_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "geometry/exact_geometry.h"
+
+namespace anthroplan {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Added to both ends of a clearance interval for the rounding of transformed coordinates.
+constexpr double kClearanceSlack_m = 1e-7;
+
+double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0).norm(); }
+
+}  // namespace
+
+struct CollisionWorld::LinkGeometry {
+  std::vector<TriangleMesh> polyhedra_B;  // circumscribing polyhedra in the body frame
+  std::vector<char> closed;
+  std::vector<Sphere> spheres_B;          // cover of the polyhedra
+  Sphere bound_B;                         // holds every polyhedron
+  bool empty() const { return polyhedra_B.empty(); }
+  std::vector<TriangleMesh> posed(const Pose& X_WB) const {
+    std::vector<TriangleMesh> out;
+    out.reserve(polyhedra_B.size());
+    for (const auto& m : polyhedra_B) out.push_back(m.transformed(X_WB));
+    return out;
+  }
+};
+
+CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environment,
+                               const AllowedCollisions& allowed, const CollisionSettings& settings)
+    : figure_(figure), environment_(environment), allowed_(allowed),
+      env_(std::make_unique<EnvironmentGeometry>(environment, settings.field)) {
+  const auto& links = figure.links();
+  links_.resize(links.size());
+  std::vector<std::vector<Vec3>> body_points(figure.bodies().size());
+  for (size_t l = 0; l < links.size(); ++l) {
+    LinkGeometry& g = links_[l];
+    std::vector<Vec3> points;
+    for (const PlacedShape& ps : links[l].collision) {
+      const TriangleMesh poly_S = circumscribing_polyhedron(ps.shape);
+      const Pose X_BS = links[l].X_BL * ps.X_FS;
+      const bool closed = ps.shape.type != ShapeType::mesh || poly_S.is_closed();
+      g.polyhedra_B.push_back(poly_S.transformed(X_BS));
+      g.closed.push_back(closed);
+      for (const Sphere& s : sphere_cover(ps.shape, poly_S, closed)) g.spheres_B.push_back({X_BS * s.center, s.radius});
+      points.insert(points.end(), g.polyhedra_B.back().vertices.begin(), g.polyhedra_B.back().vertices.end());
+    }
+    if (points.empty()) continue;
+    g.bound_B = bounding_sphere(points);
+    auto& bp = body_points[links[l].body];
+    bp.insert(bp.end(), points.begin(), points.end());
+  }
+  body_bound_.resize(figure.bodies().size());
+  for (size_t b = 0; b < body_points.size(); ++b)
+    if (!body_points[b].empty()) body_bound_[b] = bounding_sphere(body_points[b]);
+
+  link_obstacle_allowed_.assign(links.size(), std::vector<char>(environment_.obstacles.size(), 0));
+  for (size_t l = 0; l < links.size(); ++l)
+    for (size_t o = 0; o < environment_.obstacles.size(); ++o)
+      link_obstacle_allowed_[l][o] = allowed_.allowed(links[l].name, environment_.obstacles[o].id);
+
+  std::vector<int> env_links;
+  std::vector<std::pair<int, int>> pairs;
+  for (size_t a = 0; a < links.size(); ++a) {
+    if (links_[a].empty()) continue;
+    env_links.push_back(static_cast<int>(a));
+    for (size_t b = a + 1; b < links.size(); ++b)
+      if (!links_[b].empty() && figure.self_collision_enabled(static_cast<int>(a), static_cast<int>(b)) &&
+          !allowed_.allowed(links[a].name, links[b].name))
+        pairs.emplace_back(static_cast<int>(a), static_cast<int>(b));
+  }
+  full_ = make_query(std::move(env_links), std::move(pairs));
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
+                                          std::vector<std::pair<int, int>> self_pairs) const {
+  CollisionQuery q;
+  q.env_links_ = std::move(environment_links);
+  q.self_pairs_ = std::move(self_pairs);
+  std::map<int, std::vector<int>> by_body;
+  for (int l : q.env_links_)
+    if (!links_[l].empty()) by_body[figure_.links()[l].body].push_back(l);
+  for (auto& [body, ls] : by_body) q.env_bodies_.push_back({body, std::move(ls)});
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> by_pair;
+  for (auto [a, b] : q.self_pairs_) {
+    if (links_[a].empty() || links_[b].empty()) continue;
+    int ba = figure_.links()[a].body, bb = figure_.links()[b].body;
+    if (ba > bb) {
+      std::swap(a, b);
+      std::swap(ba, bb);
+    }
+    by_pair[{ba, bb}].emplace_back(a, b);
+  }
+  for (auto& [bodies, ls] : by_pair) q.body_pairs_.push_back({bodies.first, bodies.second, std::move(ls)});
+  return q;
+}
+
+const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].spheres_B; }
+
+// --- exact ------------------------------------------------------------------------------------------------
+
+bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const {
+  const LinkGeometry& g = links_[link];
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  const Vec3 c = X_WB * g.bound_B.center;
+  std::vector<TriangleMesh> posed;
+  int last_obstacle = -1;
+  bool hit = false;
+  for (const ObstaclePiece& piece : env_->pieces()) {
+    if (link_obstacle_allowed_[link][piece.obstacle]) continue;
+    if (piece.obstacle == last_obstacle) continue;  // this link already touches this obstacle
+    if (box_distance(piece.bounds, c) > g.bound_B.radius) continue;
+    if (posed.empty()) posed = g.posed(X_WB);
+    for (size_t k = 0; k < posed.size(); ++k)
+      if (piece.exact->intersects(posed[k], g.closed[k])) {
+        hit = true;
+        if (!contacts) return true;
+        contacts->push_back({link, -1, piece.obstacle});
+        last_obstacle = piece.obstacle;
+        break;
+      }
+  }
+  return hit;
+}
+
+bool CollisionWorld::link_pair_exact(const FigureState& state, int a, int b) const {
+  const LinkGeometry &ga = links_[a], &gb = links_[b];
+  const Pose& X_WA = state.X_WB[figure_.links()[a].body];
+  const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
+  if ((X_WA * ga.bound_B.center - X_WBb * gb.bound_B.center).norm() > ga.bound_B.radius + gb.bound_B.radius)
+    return false;
+  const auto pa = ga.posed(X_WA);
+  const auto pb = gb.posed(X_WBb);
+  for (size_t i = 0; i < pa.size(); ++i)
+    for (size_t j = 0; j < pb.size(); ++j)
+      if (meshes_intersect(pa[i], ga.closed[i], pb[j], gb.closed[j])) return true;
+  return false;
+}
+
+bool CollisionWorld::in_collision_exact(const FigureState& state, const CollisionQuery& query,
+                                        std::vector<Contact>* contacts) const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  bool hit = false;
+  for (int l : query.env_links_) {
+    if (links_[l].empty()) continue;
+    if (link_env_exact(state, l, contacts)) {
+      hit = true;
+      if (!contacts) return true;
+    }
+  }
+  for (auto [a, b] : query.self_pairs_) {
+    if (links_[a].empty() || links_[b].empty()) continue;
+    if (link_pair_exact(state, a, b)) {
+      hit = true;
+      if (!contacts) return true;
+      contacts->push_back({a, b, -1});
+    }
+  }
+  return hit;
+}
+
+// --- fast -------------------------------------------------------------------------------------------------
+
+bool CollisionWorld::link_env_conservative(const FigureState& state, int link) const {
+  const LinkGeometry& g = links_[link];
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  if (env_->distance_lower_bound(X_WB * g.bound_B.center) > g.bound_B.radius) return true;
+  for (const Sphere& s : g.spheres_B) {
+    const Vec3 c = X_WB * s.center;
+    if (env_->distance_lower_bound(c) > s.radius) continue;
+    if (env_->signed_distance(c, s.radius) > s.radius) continue;
+    return false;
+  }
+  return true;
+}
+
+bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int b) const {
+  const LinkGeometry &ga = links_[a], &gb = links_[b];
+  const Pose& X_WA = state.X_WB[figure_.links()[a].body];
+  const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
+  if ((X_WA * ga.bound_B.center - X_WBb * gb.bound_B.center).norm() > ga.bound_B.radius + gb.bound_B.radius)
+    return true;
+  // Spheres of b near a's bound, posed once.
+  const Vec3 ca = X_WA * ga.bound_B.center;
+  std::vector<Sphere> near_b;
+  for (const Sphere& s : gb.spheres_B) {
+    const Vec3 c = X_WBb * s.center;
+    if ((c - ca).norm() <= ga.bound_B.radius + s.radius) near_b.push_back({c, s.radius});
+  }
+  for (const Sphere& s : ga.spheres_B) {
+    const Vec3 c = X_WA * s.center;
+    for (const Sphere& t : near_b)
+      if ((c - t.center).squaredNorm() <= (s.radius + t.radius) * (s.radius + t.radius)) return false;
+  }
+  return true;
+}
+
+bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  for (const auto& bc : query.env_bodies_) {
+    const Sphere& bb = body_bound_[bc.body];
+    if (env_->distance_lower_bound(state.X_WB[bc.body] * bb.center) > bb.radius) continue;
+    for (int l : bc.links) {
+      if (link_env_conservative(state, l)) continue;
+      if (!fallback) return true;
+      fallbacks_.fetch_add(1, std::memory_order_relaxed);
+      if (link_env_exact(state, l, nullptr)) return true;
+    }
+  }
+  for (const auto& bp : query.body_pairs_) {
+    const Sphere &sa = body_bound_[bp.body_a], &sb = body_bound_[bp.body_b];
+    if ((state.X_WB[bp.body_a] * sa.center - state.X_WB[bp.body_b] * sb.center).norm() > sa.radius + sb.radius)
+      continue;
+    for (auto [a, b] : bp.links) {
+      if (link_pair_conservative(state, a, b)) continue;
+      if (!fallback) return true;
+      fallbacks_.fetch_add(1, std::memory_order_relaxed);
+      if (link_pair_exact(state, a, b)) return true;
+    }
+  }
+  return false;
+}
+
+bool CollisionWorld::in_collision(const FigureState& state, const CollisionQuery& query) const {
+  return run_fast(state, query, true);
+}
+
+bool CollisionWorld::maybe_in_collision(const FigureState& state, const CollisionQuery& query) const {
+  return run_fast(state, query, false);
+}
+
+// --- clearance --------------------------------------------------------------------------------------------
+
+DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link) const {
+  const LinkGeometry& g = links_[link];
+  if (g.empty() || env_->pieces().empty()) return {kInf, kInf};
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  const Pose X_BW = X_WB.inverse();
+  double lower = kInf, upper = kInf;
+  // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
+  // The obstacle point nearest a centre is a point of the environment: dist(link) <= its distance to the link.
+  for (const Sphere& s : g.spheres_B) {
+    Vec3 y_W;
+    const double d = env_->signed_distance(X_WB * s.center, kInf, &y_W);
+    lower = std::min(lower, d - s.radius);
+    if (std::isfinite(d)) {
+      const Vec3 y_B = X_BW * y_W;
+      for (const auto& m : g.polyhedra_B) upper = std::min(upper, surface_distance(m, y_B));
+    }
+  }
+  // Points of the link bound the distance from above too.
+  for (const auto& m : g.polyhedra_B)
+    for (const Vec3& v : m.vertices) upper = std::min(upper, std::max(0.0, env_->signed_distance(X_WB * v, upper)));
+  if (lower <= 0.0) {
+    if (link_env_exact(state, link, nullptr)) upper = 0.0;
+    else lower = 0.0;
+  }
+  return {lower - kClearanceSlack_m, upper + kClearanceSlack_m};
+}
+
+DistanceBound CollisionWorld::clearance(const FigureState& state, const CollisionQuery& query) const {
+  DistanceBound out{kInf, kInf};
+  for (int l : query.env_links_) {
+    const DistanceBound b = link_clearance(state, l);
+    out.lower_m = std::min(out.lower_m, b.lower_m);
+    out.upper_m = std::min(out.upper_m, b.upper_m);
+  }
+  return out;
+}
+
+double CollisionWorld::link_clearance_exact(const FigureState& state, int link) const {
+  const LinkGeometry& g = links_[link];
+  const auto posed = g.posed(state.X_WB[figure_.links()[link].body]);
+  double best = kInf;
+  for (const ObstaclePiece& piece : env_->pieces())
+    for (size_t k = 0; k < posed.size(); ++k) best = std::min(best, piece.exact->distance(posed[k], g.closed[k]));
+  return best;
+}
+
+std::string CollisionWorld::describe(const Contact& c) const {
+  const std::string a = figure_.links()[c.link_a].name;
+  if (c.obstacle >= 0) return a + " - obstacle '" + environment_.obstacles[c.obstacle].id + "'";
+  return a + " - " + figure_.links()[c.link_b].name;
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,124 @@
+#pragma once
+/// The collision world: a figure's links against the environment and against each other.
+///
+/// Two ways to ask, with identical answers:
+///  - exact: CGAL on the links' and obstacles' circumscribing polyhedra (spheres and cylinders are slightly
+///    enlarged, so "free" holds for the real shapes too);
+///  - fast: conservative sphere covers against an Embree-built distance field, then exact Embree point
+///    distances, and the exact CGAL test only where those could not decide. It never says free where the
+///    exact test says collision, and the fallback makes it agree with the exact test everywhere.
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "collision/environment.h"
+#include "collision/environment_geometry.h"
+#include "collision/sphere_cover.h"
+#include "model/kinematics.h"
+
+namespace anthroplan {
+
+struct CollisionSettings {
+  DistanceFieldSettings field;
+};
+
+/// Which checks one query makes: links against the environment, and link pairs against each other.
+/// Built by CollisionWorld (it precomputes the body-level structure the fast path walks).
+class CollisionQuery {
+ public:
+  const std::vector<int>& environment_links() const { return env_links_; }
+  const std::vector<std::pair<int, int>>& self_pairs() const { return self_pairs_; }
+
+ private:
+  friend class CollisionWorld;
+  std::vector<int> env_links_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  struct BodyCheck { int body; std::vector<int> links; };        // links of one body checked against the world
+  struct BodyPair { int body_a, body_b; std::vector<std::pair<int, int>> links; };
+  std::vector<BodyCheck> env_bodies_;
+  std::vector<BodyPair> body_pairs_;
+};
+
+/// One colliding pair: a link and an obstacle (link_b = -1), or two links (obstacle = -1).
+struct Contact {
+  int link_a = -1;
+  int link_b = -1;
+  int obstacle = -1;
+};
+
+/// An interval (m) that holds the exact distance.
+struct DistanceBound {
+  double lower_m = 0.0;
+  double upper_m = 0.0;
+};
+
+class CollisionWorld {
+ public:
+  /// @pre `figure` outlives the world. Obstacles and figure links named together in `allowed` are skipped.
+  CollisionWorld(const Figure& figure, const Environment& environment, const AllowedCollisions& allowed = {},
+                 const CollisionSettings& settings = {});
+  ~CollisionWorld();
+
+  const Figure& figure() const { return figure_; }
+  const Environment& environment() const { return environment_; }
+  const EnvironmentGeometry& environment_geometry() const { return *env_; }
+
+  /// Every link with geometry against the environment and every enabled self-collision pair: pairs the
+  /// figure enables (figure.h) and the scene's allowed collision matrix does not allow.
+  const CollisionQuery& full_query() const { return full_; }
+  /// A query over chosen links against the environment and chosen link pairs (each must be enabled).
+  CollisionQuery make_query(std::vector<int> environment_links, std::vector<std::pair<int, int>> self_pairs) const;
+
+  /// Exact answer. With `contacts`, lists every colliding pair; without, stops at the first.
+  /// @pre forward_kinematics(figure(), q, state) was called.
+  bool in_collision_exact(const FigureState& state, const CollisionQuery& query,
+                          std::vector<Contact>* contacts = nullptr) const;
+  /// Fast answer, equal to the exact one.
+  bool in_collision(const FigureState& state, const CollisionQuery& query) const;
+  /// The conservative tiers alone, without the exact fallback: false means certainly free; true means
+  /// "could not prove free" (for measuring the tiers; planners use in_collision).
+  bool maybe_in_collision(const FigureState& state, const CollisionQuery& query) const;
+
+  /// Distance between link `link` and the environment, as an interval holding the exact value: lower from
+  /// the link's sphere cover and exact point distances, upper from points of the link and of the obstacles
+  /// nearest to it. Its width is the error bound of this answer. Collision gives upper 0 and lower <= 0.
+  DistanceBound link_clearance(const FigureState& state, int link) const;
+  /// The smallest link_clearance over the query's environment links (lower and upper separately).
+  DistanceBound clearance(const FigureState& state, const CollisionQuery& query) const;
+  /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.
+  double link_clearance_exact(const FigureState& state, int link) const;
+
+  /// Human-readable pair: "left_hand - obstacle 'Shelf'", "left_hand - right_hand".
+  std::string describe(const Contact& contact) const;
+
+  /// Number of configuration checks made (all kinds) since construction, and how many needed the exact
+  /// fallback on the fast path.
+  uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+  uint64_t exact_fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
+
+  /// The sphere cover of a link in its body's frame (for tests and pictures).
+  const std::vector<Sphere>& link_spheres(int link) const;
+
+ private:
+  struct LinkGeometry;
+  bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const;
+  bool link_pair_exact(const FigureState& state, int a, int b) const;
+  bool link_env_conservative(const FigureState& state, int link) const;
+  bool link_pair_conservative(const FigureState& state, int a, int b) const;
+  bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
+
+  const Figure& figure_;
+  Environment environment_;
+  AllowedCollisions allowed_;
+  std::unique_ptr<EnvironmentGeometry> env_;
+  std::vector<LinkGeometry> links_;          // per figure link (empty geometry for links without shapes)
+  std::vector<Sphere> body_bound_;           // per body, in the body frame, over its links' covers
+  std::vector<std::vector<char>> link_obstacle_allowed_;  // per link, per obstacle
+  std::vector<char> link_has_allowed_obstacle_;
+  CollisionQuery full_;
+  mutable std::atomic<uint64_t> checks_{0};
+  mutable std::atomic<uint64_t> fallbacks_{0};
+};
+
+}  // namespace anthroplan

@@ -1,0 +1,216 @@
+#include "collision/environment_geometry.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace anthroplan {
+
+namespace {
+
+/// Embree keeps float copies of the vertices: searches reach this much further than asked so that no
+/// triangle is culled by rounding; every distance reported is recomputed in double.
+constexpr double kFloatSlack_m = 1e-5;
+/// Field values are floats: subtracted so that the stored value stays a lower bound.
+constexpr double kFieldSlack_m = 1e-6;
+
+double box_distance(const Aabb& b, const Vec3& p) {
+  return (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0).norm();
+}
+
+bool box_contains(const Aabb& b, const Vec3& p) {
+  return (p.array() >= b.lo.array()).all() && (p.array() <= b.hi.array()).all();
+}
+
+/// Outward face planes when the closed mesh is convex (every vertex on the inner side of every face).
+bool convex_planes(const TriangleMesh& m, std::vector<Eigen::Vector4d>& planes) {
+  planes.clear();
+  const double scale = std::max(1e-9, (m.bounds().hi - m.bounds().lo).norm());
+  for (const auto& t : m.triangles) {
+    const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    const double d = n.dot(a);
+    for (const Vec3& v : m.vertices)
+      if (n.dot(v) - d > 1e-9 * scale) return false;
+    planes.emplace_back(n.x(), n.y(), n.z(), d);
+  }
+  return true;
+}
+
+struct QueryState {
+  const std::vector<ObstaclePiece>* pieces;
+  const std::vector<int>* geometry_piece;
+  Vec3 p;
+  double best_sq;
+  Vec3 closest;
+};
+
+bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<QueryState*>(args->userPtr);
+  const ObstaclePiece& piece = (*s->pieces)[(*s->geometry_piece)[args->geomID]];
+  const auto& t = piece.mesh_W.triangles[args->primID];
+  const Vec3 c = closest_point_on_triangle(s->p, piece.mesh_W.vertices[t[0]], piece.mesh_W.vertices[t[1]],
+                                           piece.mesh_W.vertices[t[2]]);
+  const double d2 = (c - s->p).squaredNorm();
+  if (d2 < s->best_sq) {
+    s->best_sq = d2;
+    s->closest = c;
+    args->query->radius = static_cast<float>(std::sqrt(d2) + kFloatSlack_m);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct EnvironmentGeometry::Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  std::vector<int> geometry_piece;  // Embree geometry id -> piece
+  ~Embree() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+};
+
+struct EnvironmentGeometry::Field {
+  Vec3 origin;
+  double h = 0;
+  int n[3] = {0, 0, 0};
+  std::vector<float> value;
+};
+
+EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings)
+    : settings_(settings), embree_(std::make_unique<Embree>()) {
+  for (size_t o = 0; o < environment.obstacles.size(); ++o)
+    for (const PlacedShape& s : environment.obstacles[o].shapes) {
+      ObstaclePiece piece;
+      piece.obstacle = static_cast<int>(o);
+      piece.mesh_W = circumscribing_polyhedron(s.shape).transformed(s.X_FS);
+      piece.exact = std::make_unique<ExactMesh>(piece.mesh_W);
+      piece.convex = piece.exact->closed() && convex_planes(piece.mesh_W, piece.planes);
+      piece.bounds = piece.mesh_W.bounds();
+      bounds_.extend(piece.bounds);
+      pieces_.push_back(std::move(piece));
+    }
+  embree_->device = rtcNewDevice("threads=1");
+  if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
+  embree_->scene = rtcNewScene(embree_->device);
+  for (size_t i = 0; i < pieces_.size(); ++i) {
+    const TriangleMesh& m = pieces_[i].mesh_W;
+    RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                          3 * sizeof(float), m.vertices.size()));
+    for (size_t k = 0; k < m.vertices.size(); ++k)
+      for (int a = 0; a < 3; ++a) v[3 * k + a] = static_cast<float>(m.vertices[k][a]);
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                               3 * sizeof(unsigned), m.triangles.size()));
+    for (size_t k = 0; k < m.triangles.size(); ++k)
+      for (int a = 0; a < 3; ++a) idx[3 * k + a] = static_cast<unsigned>(m.triangles[k][a]);
+    rtcCommitGeometry(g);
+    const unsigned id = rtcAttachGeometry(embree_->scene, g);
+    rtcReleaseGeometry(g);
+    if (embree_->geometry_piece.size() <= id) embree_->geometry_piece.resize(id + 1, -1);
+    embree_->geometry_piece[id] = static_cast<int>(i);
+  }
+  rtcCommitScene(embree_->scene);
+}
+
+EnvironmentGeometry::~EnvironmentGeometry() = default;
+
+bool EnvironmentGeometry::inside(const Vec3& p) const {
+  for (const ObstaclePiece& piece : pieces_) {
+    if (!box_contains(piece.bounds, p)) continue;
+    if (piece.convex) {
+      bool in = true;
+      for (const auto& pl : piece.planes)
+        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { in = false; break; }
+      if (in) return true;
+    } else if (piece.exact->closed() && piece.exact->contains(p)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
+  const bool in = inside(p);
+  if (pieces_.empty()) return std::numeric_limits<double>::infinity();
+  QueryState s{&pieces_, &embree_->geometry_piece, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
+  RTCPointQuery q;
+  q.x = static_cast<float>(p.x());
+  q.y = static_cast<float>(p.y());
+  q.z = static_cast<float>(p.z());
+  q.time = 0.f;
+  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(embree_->scene, &q, &context, closest_point_callback, &s);
+  if (!std::isfinite(s.best_sq)) return in ? -max_m : std::numeric_limits<double>::infinity();
+  if (closest_W) *closest_W = s.closest;
+  const double d = std::sqrt(s.best_sq);
+  return in ? -d : d;
+}
+
+void EnvironmentGeometry::build_field() const {
+  std::call_once(field_once_, [this] {
+    auto f = std::make_unique<Field>();
+    if (bounds_.empty()) {
+      field_ = std::move(f);
+      return;
+    }
+    const Vec3 lo = bounds_.lo - Vec3::Constant(settings_.margin_m);
+    const Vec3 extent = bounds_.hi - bounds_.lo + Vec3::Constant(2 * settings_.margin_m);
+    double h = settings_.resolution_m;
+    auto count = [&](double hh) {
+      size_t c = 1;
+      for (int k = 0; k < 3; ++k) c *= static_cast<size_t>(std::ceil(extent[k] / hh)) + 1;
+      return c;
+    };
+    while (count(h) > settings_.max_nodes) h *= 1.1;
+    f->origin = lo;
+    f->h = h;
+    for (int k = 0; k < 3; ++k) f->n[k] = static_cast<int>(std::ceil(extent[k] / h)) + 1;
+    f->value.resize(static_cast<size_t>(f->n[0]) * f->n[1] * f->n[2]);
+    const int threads = settings_.threads > 0 ? settings_.threads
+                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // Each node is independent: the field is the same at any thread count.
+    auto work = [&](int first_z, int step) {
+      for (int z = first_z; z < f->n[2]; z += step)
+        for (int y = 0; y < f->n[1]; ++y)
+          for (int x = 0; x < f->n[0]; ++x) {
+            const Vec3 p = lo + h * Vec3(x, y, z);
+            const double d = std::clamp(signed_distance(p, settings_.cap_m), -settings_.cap_m, settings_.cap_m);
+            f->value[(static_cast<size_t>(z) * f->n[1] + y) * f->n[0] + x] = static_cast<float>(d - kFieldSlack_m);
+          }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+    work(0, threads);
+    for (auto& t : pool) t.join();
+    field_ = std::move(f);
+  });
+}
+
+double EnvironmentGeometry::field_resolution() const {
+  build_field();
+  return field_->h;
+}
+
+double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
+  build_field();
+  const Field& f = *field_;
+  if (f.value.empty()) return 1e300;
+  const Vec3 u = (p - f.origin) / f.h;
+  const int x = static_cast<int>(std::lround(u.x())), y = static_cast<int>(std::lround(u.y())),
+            z = static_cast<int>(std::lround(u.z()));
+  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return box_distance(bounds_, p);
+  const Vec3 node = f.origin + f.h * Vec3(x, y, z);
+  return f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x] - (p - node).norm();
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,74 @@
+#pragma once
+/// The environment prepared for queries: its obstacles' circumscribing polyhedra (geometry/shape.h) as exact
+/// CGAL meshes, an Embree scene for point (and later ray) queries, and a lazily built distance field. Frame:
+/// world W. Lengths in metres. Thread-safe after construction (the field is built once, on first use).
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "collision/environment.h"
+#include "geometry/exact_geometry.h"
+
+namespace anthroplan {
+
+struct DistanceFieldSettings {
+  double resolution_m = 0.02;       ///< node spacing; coarsened when the grid would exceed max_nodes
+  double margin_m = 0.3;            ///< the grid covers the obstacles' bounds grown by this
+  double cap_m = 0.3;               ///< field values saturate here (still valid lower bounds)
+  size_t max_nodes = 4'000'000;
+  int threads = 0;                  ///< 0: all cores
+};
+
+/// One polyhedron of one obstacle.
+struct ObstaclePiece {
+  int obstacle = -1;                ///< index into Environment::obstacles
+  TriangleMesh mesh_W;
+  std::unique_ptr<ExactMesh> exact;
+  bool convex = false;              ///< closed and convex: the inside test is a plane test
+  std::vector<Eigen::Vector4d> planes;  ///< outward face planes n·p <= d of a convex piece (n, d)
+  Aabb bounds;
+};
+
+class EnvironmentGeometry {
+ public:
+  EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings = {});
+  ~EnvironmentGeometry();
+  EnvironmentGeometry(const EnvironmentGeometry&) = delete;
+  EnvironmentGeometry& operator=(const EnvironmentGeometry&) = delete;
+
+  const std::vector<ObstaclePiece>& pieces() const { return pieces_; }
+  /// Bounds of all obstacles (empty when there are none).
+  const Aabb& bounds() const { return bounds_; }
+
+  /// True when p is inside or on a closed obstacle piece (exact test for meshes; plane test, with 1e-12 m
+  /// slack towards "inside", for convex pieces).
+  bool inside(const Vec3& p) const;
+
+  /// Distance from p to the nearest obstacle surface, searched up to max_m: the exact distance (double
+  /// precision on the piece's triangles) when one lies within max_m, else +infinity. Negative when p is
+  /// inside an obstacle (minus the surface distance, or -max_m when no surface lies within max_m). Writes the nearest surface point when asked and found.
+  /// O(log n) through Embree's BVH.
+  double signed_distance(const Vec3& p, double max_m = 1e300, Vec3* closest_W = nullptr) const;
+
+  /// A lower bound of signed_distance(p), O(1) from the distance field (built on first call): the value at
+  /// the nearest node minus the distance to that node (the signed distance is 1-Lipschitz). Beyond the
+  /// grid, the distance to the obstacles' bounding box.
+  double distance_lower_bound(const Vec3& p) const;
+
+  /// Node spacing of the field (builds it).
+  double field_resolution() const;
+
+ private:
+  struct Field;
+  struct Embree;
+  void build_field() const;
+
+  std::vector<ObstaclePiece> pieces_;
+  Aabb bounds_;
+  DistanceFieldSettings settings_;
+  std::unique_ptr<Embree> embree_;
+  mutable std::unique_ptr<Field> field_;
+  mutable std::once_flag field_once_;
+};
+
+}  // namespace anthroplan

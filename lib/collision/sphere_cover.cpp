@@ -1,0 +1,95 @@
+#include "collision/sphere_cover.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace anthroplan {
+
+Sphere bounding_sphere(const std::vector<Vec3>& points) {
+  Aabb box;
+  for (const Vec3& p : points) box.extend(p);
+  Sphere s;
+  if (box.empty()) return s;
+  s.center = 0.5 * (box.lo + box.hi);
+  for (const Vec3& p : points) s.radius = std::max(s.radius, (p - s.center).norm());
+  return s;
+}
+
+namespace {
+
+/// Number of triangles of `mesh` that the ray p + t·dir, t > 0, crosses (Moller-Trumbore).
+int ray_crossings(const TriangleMesh& mesh, const Vec3& p, const Vec3& dir) {
+  int crossings = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 e1 = b - a, e2 = c - a, h = dir.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-14) continue;
+    const Vec3 s = p - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Vec3 q = s.cross(e1);
+    const double v = dir.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(q) / det > 0) ++crossings;
+  }
+  return crossings;
+}
+
+/// True when p is certainly at distance > reach from the solid `mesh` (false when unsure).
+bool certainly_far(const TriangleMesh& mesh, bool closed, const Vec3& p, double reach) {
+  if (surface_distance(mesh, p) <= reach) return false;
+  if (!closed) return true;  // no interior: the surface is all there is
+  // p is far from the surface: deep inside or outside. Two skew rays must both have even parity to call it
+  // outside (a ray grazing an edge can miscount; disagreement keeps the cell, which is only less tight).
+  return ray_crossings(mesh, p, Vec3(0.5773, 0.5774, 0.5775).normalized()) % 2 == 0 &&
+         ray_crossings(mesh, p, Vec3(-0.31, 0.83, -0.47).normalized()) % 2 == 0;
+}
+
+}  // namespace
+
+std::vector<Sphere> cover_with_spheres(const TriangleMesh& polyhedron, bool closed, double cell_m) {
+  const Aabb box = polyhedron.bounds();
+  const Vec3 extent = box.hi - box.lo;
+  int n[3];
+  Vec3 cell;
+  for (int k = 0; k < 3; ++k) {
+    n[k] = std::max(1, static_cast<int>(std::ceil(extent[k] / cell_m - 1e-9)));
+    cell[k] = extent[k] / n[k];
+  }
+  const double radius = 0.5 * cell.norm();
+  std::vector<Sphere> spheres;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        const Vec3 c = box.lo + Vec3((i + 0.5) * cell.x(), (j + 0.5) * cell.y(), (k + 0.5) * cell.z());
+        // The cell lies within `radius` of its centre: it misses the solid when the centre is farther.
+        if (!certainly_far(polyhedron, closed, c, radius)) spheres.push_back({c, radius * (1 + 1e-12)});
+      }
+  return spheres;
+}
+
+std::vector<Sphere> sphere_cover(const Shape& shape, const TriangleMesh& polyhedron, bool closed) {
+  if (shape.type == ShapeType::sphere) {
+    double r = 0;
+    for (const Vec3& v : polyhedron.vertices) r = std::max(r, v.norm());
+    return {Sphere{Vec3::Zero(), r * (1 + 1e-12)}};
+  }
+  if (shape.type == ShapeType::cylinder && shape.length >= shape.radius) {
+    // The polyhedron lies in the cylinder through its vertices (radius R); slices of height 0.6 R, each in a
+    // sphere of radius sqrt(R^2 + (0.3 R)^2) ~ 1.044 R.
+    double R = 0;
+    for (const Vec3& v : polyhedron.vertices) R = std::max(R, std::hypot(v.x(), v.y()));
+    const int slices = std::max(1, static_cast<int>(std::ceil(shape.length / (0.6 * R))));
+    const double h = shape.length / slices;
+    const double r = std::hypot(R, 0.5 * h) * (1 + 1e-12);
+    std::vector<Sphere> out;
+    for (int i = 0; i < slices; ++i) out.push_back({Vec3(0, 0, -0.5 * shape.length + (i + 0.5) * h), r});
+    return out;
+  }
+  const Vec3 extent = polyhedron.bounds().hi - polyhedron.bounds().lo;
+  const double cell = std::max(extent.minCoeff(), extent.maxCoeff() / 6.0);
+  return cover_with_spheres(polyhedron, closed, std::max(cell, 1e-6));
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,177 @@
+#include "geometry/exact_geometry.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/squared_distance_3.h>
+
+#include <cmath>
+#include <limits>
+
+namespace anthroplan {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Triangle = K::Triangle_3;
+using Segment = K::Segment_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using Inside = CGAL::Side_of_triangle_mesh<Mesh, K>;
+
+Point to_point(const Vec3& v) { return Point(v.x(), v.y(), v.z()); }
+
+Triangle to_triangle(const TriangleMesh& m, const std::array<int, 3>& t) {
+  return Triangle(to_point(m.vertices[t[0]]), to_point(m.vertices[t[1]]), to_point(m.vertices[t[2]]));
+}
+
+bool boxes_overlap(const Aabb& a, const Aabb& b) {
+  return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
+}
+
+bool box_inside(const Aabb& inner, const Aabb& outer) {
+  return (inner.lo.array() >= outer.lo.array()).all() && (inner.hi.array() <= outer.hi.array()).all();
+}
+
+Aabb triangle_box(const TriangleMesh& m, const std::array<int, 3>& t) {
+  Aabb b;
+  for (int k = 0; k < 3; ++k) b.extend(m.vertices[t[k]]);
+  return b;
+}
+
+double box_squared_distance(const Aabb& a, const Aabb& b) {
+  const Vec3 gap = (a.lo - b.hi).cwiseMax(b.lo - a.hi).cwiseMax(0.0);
+  return gap.squaredNorm();
+}
+
+/// Smallest squared distance between the surfaces of two disjoint triangles: vertex-triangle and edge-edge.
+double triangle_squared_distance(const Triangle& s, const Triangle& t) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    best = std::min(best, CGAL::to_double(CGAL::squared_distance(s.vertex(i), t)));
+    best = std::min(best, CGAL::to_double(CGAL::squared_distance(t.vertex(i), s)));
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      best = std::min(best, CGAL::to_double(CGAL::squared_distance(Segment(s.vertex(i), s.vertex((i + 1) % 3)),
+                                                                   Segment(t.vertex(j), t.vertex((j + 1) % 3)))));
+  return best;
+}
+
+}  // namespace
+
+struct ExactMesh::Impl {
+  TriangleMesh source;
+  Aabb bounds;
+  Mesh mesh;
+  bool closed = false;
+  std::unique_ptr<Tree> tree;
+  std::unique_ptr<Inside> inside;
+};
+
+ExactMesh::ExactMesh(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
+  impl_->source = m;
+  impl_->bounds = m.bounds();
+  std::vector<Mesh::Vertex_index> vi;
+  vi.reserve(m.vertices.size());
+  for (const Vec3& v : m.vertices) vi.push_back(impl_->mesh.add_vertex(to_point(v)));
+  bool manifold = true;
+  std::vector<std::array<int, 3>> rejected;
+  for (const auto& t : m.triangles)
+    if (impl_->mesh.add_face(vi[t[0]], vi[t[1]], vi[t[2]]) == Mesh::null_face()) {
+      manifold = false;
+      rejected.push_back(t);
+    }
+  if (!manifold) {
+    // A non-manifold soup: keep every triangle (as isolated faces) for the surface queries; no inside test.
+    for (const auto& t : rejected) {
+      auto a = impl_->mesh.add_vertex(to_point(m.vertices[t[0]]));
+      auto b = impl_->mesh.add_vertex(to_point(m.vertices[t[1]]));
+      auto c = impl_->mesh.add_vertex(to_point(m.vertices[t[2]]));
+      impl_->mesh.add_face(a, b, c);
+    }
+  }
+  impl_->closed = manifold && m.is_closed() && CGAL::is_closed(impl_->mesh);
+  impl_->tree = std::make_unique<Tree>(faces(impl_->mesh).first, faces(impl_->mesh).second, impl_->mesh);
+  impl_->tree->accelerate_distance_queries();
+  if (impl_->closed) impl_->inside = std::make_unique<Inside>(*impl_->tree);
+}
+
+ExactMesh::~ExactMesh() = default;
+ExactMesh::ExactMesh(ExactMesh&&) noexcept = default;
+ExactMesh& ExactMesh::operator=(ExactMesh&&) noexcept = default;
+
+bool ExactMesh::closed() const { return impl_->closed; }
+const Aabb& ExactMesh::bounds() const { return impl_->bounds; }
+const TriangleMesh& ExactMesh::mesh() const { return impl_->source; }
+
+bool ExactMesh::contains(const Vec3& p) const {
+  return impl_->inside && (*impl_->inside)(to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;
+}
+
+double ExactMesh::surface_distance(const Vec3& p) const {
+  return std::sqrt(CGAL::to_double(impl_->tree->squared_distance(to_point(p))));
+}
+
+bool ExactMesh::intersects(const TriangleMesh& other, bool other_closed) const {
+  const Aabb ob = other.bounds();
+  if (!boxes_overlap(ob, impl_->bounds)) return false;
+  for (const auto& t : other.triangles) {
+    if (!boxes_overlap(triangle_box(other, t), impl_->bounds)) continue;
+    if (impl_->tree->do_intersect(to_triangle(other, t))) return true;
+  }
+  // Surfaces apart: one solid may still hold the other whole.
+  if (impl_->closed && contains(other.vertices[0])) return true;
+  if (other_closed && box_inside(impl_->bounds, ob)) {
+    const ExactMesh o(other);
+    if (o.closed() && o.contains(impl_->source.vertices[0])) return true;
+  }
+  return false;
+}
+
+double ExactMesh::distance(const TriangleMesh& other, bool other_closed) const {
+  if (intersects(other, other_closed)) return 0.0;
+  // Start from vertex-to-surface distances (tree queries), then refine with every triangle pair whose boxes
+  // are closer than the best so far.
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : other.vertices) best = std::min(best, CGAL::to_double(impl_->tree->squared_distance(to_point(v))));
+  const TriangleMesh& self = impl_->source;
+  std::vector<Aabb> other_boxes;
+  other_boxes.reserve(other.triangles.size());
+  for (const auto& t : other.triangles) other_boxes.push_back(triangle_box(other, t));
+  for (const auto& s : self.triangles) {
+    const Aabb sb = triangle_box(self, s);
+    if (box_squared_distance(sb, other.bounds()) >= best) continue;
+    const Triangle ts = to_triangle(self, s);
+    for (size_t j = 0; j < other.triangles.size(); ++j) {
+      if (box_squared_distance(sb, other_boxes[j]) >= best) continue;
+      best = std::min(best, triangle_squared_distance(ts, to_triangle(other, other.triangles[j])));
+    }
+  }
+  return std::sqrt(best);
+}
+
+bool meshes_intersect(const TriangleMesh& a, bool a_closed, const TriangleMesh& b, bool b_closed) {
+  const Aabb ab = a.bounds(), bb = b.bounds();
+  if (!boxes_overlap(ab, bb)) return false;
+  std::vector<Aabb> b_boxes;
+  b_boxes.reserve(b.triangles.size());
+  for (const auto& t : b.triangles) b_boxes.push_back(triangle_box(b, t));
+  for (const auto& s : a.triangles) {
+    const Aabb sb = triangle_box(a, s);
+    if (!boxes_overlap(sb, bb)) continue;
+    const Triangle ts = to_triangle(a, s);
+    for (size_t j = 0; j < b.triangles.size(); ++j)
+      if (boxes_overlap(sb, b_boxes[j]) && CGAL::do_intersect(ts, to_triangle(b, b.triangles[j]))) return true;
+  }
+  if (a_closed && box_inside(bb, ab) && ExactMesh(a).contains(b.vertices[0])) return true;
+  if (b_closed && box_inside(ab, bb) && ExactMesh(b).contains(a.vertices[0])) return true;
+  return false;
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,365 @@
+#include "model/urdf_loader.h"
+
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "geometry/mesh_io.h"
+
+namespace anthroplan {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Line numbers and document order of the URDF's elements, and validation urdfdom does not do (it accepts
+/// NaN and negative sizes, and reports errors without a line).
+struct UrdfDocument {
+  std::map<std::string, int> joint_line, link_line;
+  std::map<std::string, int> joint_order;  // document position
+};
+
+void check_numbers(const std::string& path, const TiXmlElement* e, const char* attribute, size_t count,
+                   bool positive) {
+  const char* text = e->Attribute(attribute);
+  if (!text) return;
+  std::istringstream in(text);
+  std::vector<double> values;
+  std::string token;
+  while (in >> token) {
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0')
+      throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute + ": '" + token +
+                                           "' is not a number");
+    if (!std::isfinite(v))
+      throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute + ": non-finite value '" +
+                                           token + "'");
+    if (positive && !(v > 0))
+      throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute +
+                                           ": dimensions must be positive, got " + token);
+    values.push_back(v);
+  }
+  if (count && values.size() != count)
+    throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute + ": expected " +
+                                         std::to_string(count) + " numbers, got " + std::to_string(values.size()));
+}
+
+void check_geometry(const std::string& path, const TiXmlElement* geometry) {
+  for (const TiXmlElement* g = geometry->FirstChildElement(); g; g = g->NextSiblingElement()) {
+    const std::string kind = g->Value();
+    if (kind == "box") check_numbers(path, g, "size", 3, true);
+    else if (kind == "cylinder") { check_numbers(path, g, "radius", 1, true); check_numbers(path, g, "length", 1, true); }
+    else if (kind == "sphere") check_numbers(path, g, "radius", 1, true);
+    else if (kind == "mesh") check_numbers(path, g, "scale", 3, false);
+    else throw InputError(path, g->Row(), "unknown geometry <" + kind + ">: expected box, cylinder, sphere or mesh");
+  }
+}
+
+UrdfDocument read_document(const std::string& path) {
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path.c_str()))
+    throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Value()) != "robot")
+    throw InputError(path, robot ? robot->Row() : 0, "expected a <robot> root element");
+  UrdfDocument d;
+  int order = 0;
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string kind = e->Value();
+    const char* name = e->Attribute("name");
+    if (kind == "joint") {
+      if (!name) throw InputError(path, e->Row(), "<joint> without a name");
+      const char* type = e->Attribute("type");
+      const std::string t = type ? type : "";
+      if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed")
+        throw InputError(path, e->Row(), "joint '" + std::string(name) + "' has type '" + t +
+                                             "': expected revolute, continuous, prismatic or fixed");
+      d.joint_line[name] = e->Row();
+      d.joint_order[name] = order++;
+      for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string ck = c->Value();
+        if (ck == "origin") { check_numbers(path, c, "xyz", 3, false); check_numbers(path, c, "rpy", 3, false); }
+        else if (ck == "axis") check_numbers(path, c, "xyz", 3, false);
+        else if (ck == "limit") {
+          for (const char* a : {"lower", "upper", "effort", "velocity"}) check_numbers(path, c, a, 1, false);
+          double lo = 0, hi = 0;
+          if (c->QueryDoubleAttribute("lower", &lo) == TIXML_SUCCESS &&
+              c->QueryDoubleAttribute("upper", &hi) == TIXML_SUCCESS && lo > hi && t != "continuous")
+            throw InputError(path, c->Row(), "joint '" + std::string(name) + "': lower limit " + std::to_string(lo) +
+                                                 " above upper limit " + std::to_string(hi));
+        } else if (ck == "mimic") {
+          check_numbers(path, c, "multiplier", 1, false);
+          check_numbers(path, c, "offset", 1, false);
+        }
+      }
+    } else if (kind == "link") {
+      if (!name) throw InputError(path, e->Row(), "<link> without a name");
+      d.link_line[name] = e->Row();
+      for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const std::string ck = c->Value();
+        if (ck != "collision" && ck != "visual") continue;
+        if (const TiXmlElement* o = c->FirstChildElement("origin")) {
+          check_numbers(path, o, "xyz", 3, false);
+          check_numbers(path, o, "rpy", 3, false);
+        }
+        if (const TiXmlElement* g = c->FirstChildElement("geometry"); g && ck == "collision") check_geometry(path, g);
+      }
+    }
+  }
+  return d;
+}
+
+std::vector<std::pair<std::string, std::string>> read_srdf(const std::string& path) {
+  if (!fs::exists(path)) throw InputError(path, 0, "cannot open SRDF file");
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path.c_str()))
+    throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
+  const TiXmlElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Value()) != "robot")
+    throw InputError(path, robot ? robot->Row() : 0, "expected a <robot> root element");
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const TiXmlElement* e = robot->FirstChildElement("disable_collisions"); e;
+       e = e->NextSiblingElement("disable_collisions")) {
+    const char* a = e->Attribute("link1");
+    const char* b = e->Attribute("link2");
+    if (!a || !b) throw InputError(path, e->Row(), "<disable_collisions> needs link1 and link2");
+    pairs.emplace_back(a, b);
+  }
+  return pairs;
+}
+
+Pose to_pose(const urdf::Pose& p) {
+  Pose X = Pose::Identity();
+  double x, y, z, w;
+  p.rotation.getQuaternion(x, y, z, w);
+  X.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  X.translation() = Vec3(p.position.x, p.position.y, p.position.z);
+  return X;
+}
+
+}  // namespace
+
+std::string resolve_mesh_path(const std::string& filename, const std::string& urdf_path,
+                              const std::vector<std::string>& package_paths) {
+  std::vector<std::string> relative;  // candidates relative to a search directory
+  if (filename.rfind("file://", 0) == 0) {
+    const std::string p = filename.substr(7);
+    if (fs::path(p).is_absolute()) return fs::exists(p) ? p : "";
+    relative.push_back(p);
+  } else if (filename.rfind("package://", 0) == 0) {
+    const std::string rest = filename.substr(10);  // "pkg/path" or "/path"
+    if (!rest.empty() && rest[0] == '/') {
+      if (fs::exists(rest)) return rest;
+      relative.push_back(rest.substr(1));
+    } else {
+      relative.push_back(rest);                      // <dir>/pkg/path
+      const auto slash = rest.find('/');
+      if (slash != std::string::npos) relative.push_back(rest.substr(slash + 1));  // <dir>/path (dir is pkg)
+    }
+  } else if (fs::path(filename).is_absolute()) {
+    return fs::exists(filename) ? filename : "";
+  } else {
+    relative.push_back(filename);
+  }
+  std::vector<fs::path> dirs;
+  for (fs::path d = fs::absolute(urdf_path).parent_path();; d = d.parent_path()) {
+    dirs.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  for (const auto& p : package_paths) dirs.emplace_back(p);
+  for (const auto& d : dirs)
+    for (const auto& r : relative)
+      if (fs::exists(d / r)) return (d / r).lexically_normal().string();
+  return "";
+}
+
+Figure load_figure(const FigureSource& source) {
+  const std::string& path = source.urdf_path;
+  if (!fs::exists(path)) throw InputError(path, 0, "cannot open URDF file");
+  const UrdfDocument doc = read_document(path);
+  std::ifstream in(path);
+  const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model) throw InputError(path, 0, "urdfdom rejected the URDF (missing link, cycle, or a malformed element)");
+  auto line_of_link = [&](const std::string& n) { auto it = doc.link_line.find(n); return it == doc.link_line.end() ? 0 : it->second; };
+  auto line_of_joint = [&](const std::string& n) { auto it = doc.joint_line.find(n); return it == doc.joint_line.end() ? 0 : it->second; };
+
+  std::vector<Link> links;
+  std::vector<Body> bodies;
+  std::vector<Joint> joints;
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> mesh_cache;
+
+  auto add_link = [&](const urdf::LinkConstSharedPtr& ul, int body, const Pose& X_BL) {
+    Link L;
+    L.name = ul->name;
+    L.body = body;
+    L.X_BL = X_BL;
+    for (const auto& c : ul->collision_array) {
+      if (!c || !c->geometry) continue;
+      PlacedShape ps;
+      ps.X_FS = to_pose(c->origin);
+      switch (c->geometry->type) {
+        case urdf::Geometry::BOX: {
+          const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+          ps.shape = Shape::box(Vec3(b.dim.x, b.dim.y, b.dim.z));
+          break;
+        }
+        case urdf::Geometry::CYLINDER: {
+          const auto& cy = static_cast<const urdf::Cylinder&>(*c->geometry);
+          ps.shape = Shape::cylinder(cy.radius, cy.length);
+          break;
+        }
+        case urdf::Geometry::SPHERE:
+          ps.shape = Shape::sphere(static_cast<const urdf::Sphere&>(*c->geometry).radius);
+          break;
+        case urdf::Geometry::MESH: {
+          const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
+          const std::string file = resolve_mesh_path(m.filename, path, source.package_paths);
+          if (file.empty())
+            throw InputError(path, line_of_link(ul->name), "link '" + ul->name + "': collision mesh '" + m.filename +
+                                                               "' not found (searched the URDF's directory, its parents and the package paths)");
+          const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
+          std::ostringstream key;
+          key << file << "|" << scale.x() << "," << scale.y() << "," << scale.z();
+          auto it = mesh_cache.find(key.str());
+          if (it == mesh_cache.end())
+            it = mesh_cache.emplace(key.str(), std::make_shared<const TriangleMesh>(load_mesh(file, scale))).first;
+          ps.shape = Shape::from_mesh(it->second, file);
+          break;
+        }
+      }
+      L.collision.push_back(std::move(ps));
+    }
+    links.push_back(std::move(L));
+    bodies[body].links.push_back(static_cast<int>(links.size()) - 1);
+  };
+
+  // Virtual base joints: world -> [base_x] -> [base_y] -> [base_z] -> [base_yaw] -> root body.
+  struct BaseAxis { const char* name; JointType type; Vec3 axis; double lo, hi; };
+  std::vector<BaseAxis> base_axes;
+  const BaseSpec& base = source.base;
+  if (base.type != BaseSpec::Type::fixed) {
+    base_axes.push_back({"base_x", JointType::prismatic, Vec3::UnitX(), base.x_lo, base.x_hi});
+    base_axes.push_back({"base_y", JointType::prismatic, Vec3::UnitY(), base.y_lo, base.y_hi});
+    if (base.type == BaseSpec::Type::planar_z)
+      base_axes.push_back({"base_z", JointType::prismatic, Vec3::UnitZ(), base.z_lo, base.z_hi});
+    base_axes.push_back({"base_yaw", JointType::revolute, Vec3::UnitZ(), base.yaw_lo, base.yaw_hi});
+  }
+  int parent_body = -1;
+  for (size_t i = 0; i < base_axes.size(); ++i) {
+    bodies.push_back(Body{});
+    const int child = static_cast<int>(bodies.size()) - 1;
+    Joint J;
+    J.name = base_axes[i].name;
+    J.type = base_axes[i].type;
+    J.parent_body = parent_body;
+    J.child_body = child;
+    J.X_PJ = i == 0 ? base.origin : Pose::Identity();
+    J.axis = base_axes[i].axis;
+    J.lower = base_axes[i].lo;
+    J.upper = base_axes[i].hi;
+    J.is_base = true;
+    bodies[child].parent_joint = static_cast<int>(joints.size());
+    joints.push_back(J);
+    parent_body = child;
+  }
+  int root_body = parent_body;
+  if (root_body < 0) {  // fixed base: the root body sits at the origin
+    bodies.push_back(Body{});
+    root_body = 0;  // a fixed base's origin is folded into the root link's X_BL
+  }
+
+  // Depth-first over the URDF tree, children in document order. Fixed joints fold into the parent body.
+  std::map<std::string, int> joint_index;  // URDF joint name -> index in joints
+  std::vector<std::pair<int, std::string>> mimics;  // joint index, leader name
+  std::function<void(const urdf::LinkConstSharedPtr&, int, const Pose&)> visit =
+      [&](const urdf::LinkConstSharedPtr& ul, int body, const Pose& X_BL) {
+        add_link(ul, body, X_BL);
+        std::vector<urdf::JointSharedPtr> children = ul->child_joints;
+        std::sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+          return doc.joint_order.at(a->name) < doc.joint_order.at(b->name);
+        });
+        for (const auto& uj : children) {
+          const auto child = model->getLink(uj->child_link_name);
+          const Pose X_PJ = to_pose(uj->parent_to_joint_origin_transform);
+          if (uj->type == urdf::Joint::FIXED) {
+            visit(child, body, X_BL * X_PJ);
+            continue;
+          }
+          Joint J;
+          J.name = uj->name;
+          J.parent_body = body;
+          J.X_PJ = X_BL * X_PJ;
+          Vec3 axis(uj->axis.x, uj->axis.y, uj->axis.z);
+          if (axis.norm() < 1e-12)
+            throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name + "' has a zero axis");
+          J.axis = axis.normalized();
+          if (uj->type == urdf::Joint::REVOLUTE || uj->type == urdf::Joint::PRISMATIC) {
+            J.type = uj->type == urdf::Joint::REVOLUTE ? JointType::revolute : JointType::prismatic;
+            if (!uj->limits)
+              throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name + "' needs a <limit lower upper>");
+            J.lower = uj->limits->lower;
+            J.upper = uj->limits->upper;
+          } else if (uj->type == urdf::Joint::CONTINUOUS) {
+            J.type = JointType::continuous;
+            J.lower = -M_PI;
+            J.upper = M_PI;
+            if (uj->limits && uj->limits->lower < uj->limits->upper) {
+              J.lower = uj->limits->lower;
+              J.upper = uj->limits->upper;
+            }
+          } else {
+            throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name +
+                                                                "': expected revolute, continuous, prismatic or fixed");
+          }
+          bodies.push_back(Body{});
+          const int child_body = static_cast<int>(bodies.size()) - 1;
+          J.child_body = child_body;
+          bodies[child_body].parent_joint = static_cast<int>(joints.size());
+          joint_index[J.name] = static_cast<int>(joints.size());
+          if (uj->mimic) {
+            J.mimic_multiplier = uj->mimic->multiplier;
+            J.mimic_offset = uj->mimic->offset;
+            mimics.emplace_back(static_cast<int>(joints.size()), uj->mimic->joint_name);
+            J.mimic_leader = -2;  // resolved below
+          }
+          joints.push_back(J);
+          visit(child, child_body, Pose::Identity());
+        }
+      };
+  const Pose X_root = base.type == BaseSpec::Type::fixed ? base.origin : Pose::Identity();
+  visit(model->getRoot(), root_body, X_root);
+
+  for (const auto& [j, leader] : mimics) {
+    auto it = joint_index.find(leader);
+    if (it == joint_index.end())
+      throw InputError(path, line_of_joint(joints[j].name), "joint '" + joints[j].name + "' mimics '" + leader +
+                                                                "', which is not a movable joint of the figure");
+    joints[j].mimic_leader = it->second;
+  }
+  // A mimic of a mimic resolves through the chain (kinematics.cpp); a cycle of mimics is an error.
+  for (const auto& [j, leader] : mimics) {
+    int k = j;
+    for (size_t steps = 0; joints[k].mimic_leader >= 0; ++steps) {
+      if (steps > joints.size())
+        throw InputError(path, line_of_joint(joints[j].name), "joint '" + joints[j].name + "': mimic cycle");
+      k = joints[k].mimic_leader;
+    }
+  }
+
+  std::vector<std::pair<std::string, std::string>> disabled;
+  if (!source.srdf_path.empty()) disabled = read_srdf(source.srdf_path);
+  return Figure(model->getName(), std::move(links), std::move(bodies), std::move(joints), disabled, path);
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,163 @@
+#include "scene/problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+#include "scene/yaml_reader.h"
+
+namespace anthroplan {
+
+namespace {
+
+constexpr double kLimitTolerance = 1e-6;
+
+BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
+  f.expect_map(b, {"type", "origin", "limits"}, "base");
+  BaseSpec base;
+  const std::string type = f.string(f.required(b, "type", "base"), "base type");
+  if (type == "fixed") base.type = BaseSpec::Type::fixed;
+  else if (type == "planar") base.type = BaseSpec::Type::planar;
+  else if (type == "planar_z") base.type = BaseSpec::Type::planar_z;
+  else f.fail(b["type"], "base type '" + type + "': expected fixed, planar or planar_z");
+  if (const YAML::Node o = b["origin"]) {
+    f.expect_map(o, {"xyz", "rpy"}, "base origin");
+    const Vec3 xyz = o["xyz"] ? f.vec3(o["xyz"], "base origin xyz") : Vec3::Zero();
+    const Vec3 rpy = o["rpy"] ? f.vec3(o["rpy"], "base origin rpy") : Vec3::Zero();
+    base.origin = pose_from_xyz_rpy(xyz, rpy);
+  }
+  std::vector<std::string> names;
+  if (base.type != BaseSpec::Type::fixed) names = {"base_x", "base_y", "base_yaw"};
+  if (base.type == BaseSpec::Type::planar_z) names.insert(names.begin() + 2, "base_z");
+  const YAML::Node limits = b["limits"];
+  if (limits) {
+    if (!limits.IsMap()) f.fail(limits, "base limits: expected a map");
+    for (const auto& kv : limits) {
+      const std::string name = kv.first.Scalar();
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        f.fail(kv.first, "unknown key '" + name + "' in base limits; a " + type + " base has: " +
+                             (list.empty() ? std::string("no joints") : list));
+      }
+      const auto v = f.numbers(kv.second, "base limits " + name, 2);
+      if (v[0] > v[1]) f.fail(kv.second, "base limits " + name + ": lower above upper");
+      double* lo = name == "base_x" ? &base.x_lo : name == "base_y" ? &base.y_lo : name == "base_z" ? &base.z_lo : &base.yaw_lo;
+      double* hi = name == "base_x" ? &base.x_hi : name == "base_y" ? &base.y_hi : name == "base_z" ? &base.z_hi : &base.yaw_hi;
+      *lo = v[0];
+      *hi = v[1];
+    }
+  }
+  for (const auto& n : names)
+    if (n != "base_yaw" && !(limits && limits[n]))
+      f.fail(limits ? limits : b, "base limits: the translation " + n + " needs limits [lower, upper]");
+  return base;
+}
+
+std::vector<std::pair<std::string, double>> read_named(const yaml::File& f, const YAML::Node& n, const std::string& what) {
+  std::vector<std::pair<std::string, double>> out;
+  if (n.IsNull()) return out;
+  if (!n.IsMap()) f.fail(n, what + ": expected a map of joint name to value");
+  for (const auto& kv : n) out.emplace_back(kv.first.Scalar(), f.number(kv.second, what + " " + kv.first.Scalar()));
+  return out;
+}
+
+/// Start and goal from a request, warnings for joints the figure lacks.
+void apply_request(Problem& p, const MotionRequest& r) {
+  p.start = configuration_from_names(*p.figure, r.start, false, r.source, 0, p.warnings);
+  p.goal = configuration_from_names(*p.figure, r.goal, false, r.source, 0, p.warnings);
+}
+
+void load_parts(Problem& p) {
+  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
+  SceneFrames frames;
+  frames.root_link = p.figure->links().front().name;
+  frames.X_W_root = p.figure_source.base.origin;
+  if (!p.scene_path.empty()) p.scene = load_planning_scene(p.scene_path, frames);
+}
+
+}  // namespace
+
+Eigen::VectorXd configuration_from_names(const Figure& figure, const std::vector<std::pair<std::string, double>>& named,
+                                         bool strict, const std::string& file, int line,
+                                         std::vector<std::string>& warnings) {
+  Eigen::VectorXd q = figure.neutral_configuration();
+  std::string ignored;
+  for (const auto& [name, value] : named) {
+    const int dof = figure.find_dof(name);
+    if (dof < 0) {
+      if (strict)
+        throw InputError(file, line, "joint '" + name + "' is not a movable joint of figure '" + figure.name() + "'");
+      ignored += (ignored.empty() ? "" : ", ") + name;
+      continue;
+    }
+    const double lo = figure.lower(dof), hi = figure.upper(dof);
+    if (!std::isfinite(value) || value < lo - kLimitTolerance || value > hi + kLimitTolerance)
+      throw InputError(file, line, "joint '" + name + "' = " + std::to_string(value) + " is outside its limits [" +
+                                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    q[dof] = std::clamp(value, lo, hi);
+  }
+  if (!ignored.empty())
+    warnings.push_back(file + ": ignoring joints the figure does not have as degrees of freedom: " + ignored);
+  return q;
+}
+
+Problem load_problem(const std::string& path, const std::vector<std::string>& package_paths) {
+  const yaml::File f(path);
+  const YAML::Node root = f.root();
+  f.expect_map(root, {"format", "name", "figure", "srdf", "base", "scene", "start", "goal", "request", "groups"},
+               "problem");
+  const std::string format = f.string(f.required(root, "format", "problem"), "format");
+  if (format != "anthroplan-problem/1")
+    f.fail(root["format"], "format '" + format + "': expected anthroplan-problem/1");
+  Problem p;
+  p.source = path;
+  p.name = root["name"] ? f.string(root["name"], "name") : std::filesystem::path(path).stem().string();
+  p.figure_source.urdf_path = f.relative_path(f.required(root, "figure", "problem"), "figure");
+  if (root["srdf"]) p.figure_source.srdf_path = f.relative_path(root["srdf"], "srdf");
+  if (root["base"]) p.figure_source.base = read_base(f, root["base"]);
+  p.figure_source.package_paths = package_paths;
+  if (root["scene"]) p.scene_path = f.relative_path(root["scene"], "scene");
+  if (root["groups"]) p.groups_path = f.relative_path(root["groups"], "groups");
+  const bool has_request = static_cast<bool>(root["request"]);
+  if (has_request && (root["start"] || root["goal"]))
+    f.fail(root["request"], "give either request or start/goal, not both");
+  if (!has_request && !root["goal"]) f.fail(root, "problem: missing key 'goal' (or 'request')");
+  load_parts(p);
+  if (has_request) {
+    p.request_path = f.relative_path(root["request"], "request");
+    apply_request(p, load_motion_request(p.request_path));
+  } else {
+    const YAML::Node start = root["start"];
+    if (start) {
+      p.start = configuration_from_names(*p.figure, read_named(f, start, "start"), true, path, yaml::File::line(start),
+                                         p.warnings);
+    } else {
+      // No start: the scene's robot_state (joints the figure lacks are skipped with a warning).
+      p.start = configuration_from_names(*p.figure, p.scene.robot_state, false, p.scene_path, 0, p.warnings);
+    }
+    const YAML::Node goal = root["goal"];
+    p.goal = configuration_from_names(*p.figure, read_named(f, goal, "goal"), true, path, yaml::File::line(goal),
+                                      p.warnings);
+  }
+  return p;
+}
+
+Problem assemble_problem(const FigureSource& figure, const std::string& scene_path, const std::string& request_path) {
+  Problem p;
+  p.name = std::filesystem::path(request_path.empty() ? scene_path : request_path).stem().string();
+  p.figure_source = figure;
+  p.scene_path = scene_path;
+  p.request_path = request_path;
+  load_parts(p);
+  if (!request_path.empty()) {
+    apply_request(p, load_motion_request(request_path));
+  } else {
+    p.start = configuration_from_names(*p.figure, p.scene.robot_state, false, scene_path, 0, p.warnings);
+    p.goal = p.start;
+  }
+  return p;
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,132 @@
+#include "scene/yaml_reader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+
+namespace anthroplan::yaml {
+
+File::File(std::string path) : path_(std::move(path)) {
+  std::ifstream in(path_);
+  if (!in) throw InputError(path_, 0, "cannot open file");
+  try {
+    root_ = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
+  }
+  if (!root_.IsDefined() || root_.IsNull()) throw InputError(path_, 0, "empty YAML document");
+}
+
+void File::fail(const YAML::Node& at, const std::string& what) const { throw InputError(path_, line(at), what); }
+
+void File::expect_map(const YAML::Node& n, std::initializer_list<const char*> allowed, const std::string& where) const {
+  if (!n.IsMap()) fail(n, where + ": expected a map");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || key == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(kv.first, "unknown key '" + key + "' in " + where + "; expected one of: " + list);
+    }
+  }
+}
+
+void File::expect_sequence(const YAML::Node& n, const std::string& where) const {
+  if (!n.IsSequence()) fail(n, where + ": expected a list");
+}
+
+YAML::Node File::required(const YAML::Node& parent, const char* key, const std::string& where) const {
+  const YAML::Node n = parent[key];
+  if (!n.IsDefined()) fail(parent, where + ": missing key '" + key + "'");
+  return n;
+}
+
+double File::number(const YAML::Node& n, const std::string& what) const {
+  if (!n.IsScalar()) fail(n, what + ": expected a number");
+  const std::string s = n.Scalar();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end == s.c_str() || *end != '\0') {
+    // YAML spellings of special values
+    if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == "-.inf" || s == ".Inf" || s == "-.Inf")
+      fail(n, what + ": non-finite value '" + s + "'");
+    fail(n, what + ": '" + s + "' is not a number");
+  }
+  if (!std::isfinite(v)) fail(n, what + ": non-finite value '" + s + "'");
+  return v;
+}
+
+std::string File::string(const YAML::Node& n, const std::string& what) const {
+  if (!n.IsScalar()) fail(n, what + ": expected a string");
+  return n.Scalar();
+}
+
+bool File::boolean(const YAML::Node& n, const std::string& what) const {
+  if (n.IsScalar()) {
+    const std::string s = n.Scalar();
+    if (s == "true" || s == "True" || s == "1") return true;
+    if (s == "false" || s == "False" || s == "0") return false;
+  }
+  fail(n, what + ": expected true or false");
+}
+
+std::vector<double> File::numbers(const YAML::Node& n, const std::string& what, int count) const {
+  if (!n.IsSequence()) fail(n, what + ": expected a list of numbers");
+  std::vector<double> v;
+  for (const auto& x : n) v.push_back(number(x, what));
+  if (count >= 0 && static_cast<int>(v.size()) != count)
+    fail(n, what + ": expected " + std::to_string(count) + " numbers, got " + std::to_string(v.size()));
+  return v;
+}
+
+std::vector<std::string> File::strings(const YAML::Node& n, const std::string& what) const {
+  if (!n.IsSequence()) fail(n, what + ": expected a list of strings");
+  std::vector<std::string> v;
+  for (const auto& x : n) v.push_back(string(x, what));
+  return v;
+}
+
+Vec3 File::vec3(const YAML::Node& n, const std::string& what) const {
+  if (n.IsMap()) {
+    expect_map(n, {"x", "y", "z"}, what);
+    return Vec3(number(required(n, "x", what), what + ".x"), number(required(n, "y", what), what + ".y"),
+                number(required(n, "z", what), what + ".z"));
+  }
+  const auto v = numbers(n, what, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Pose File::pose(const YAML::Node& n, const std::string& what) const {
+  expect_map(n, {"position", "orientation"}, what);
+  Pose X = Pose::Identity();
+  if (n["position"]) X.translation() = vec3(n["position"], what + " position");
+  if (const YAML::Node o = n["orientation"]) {
+    Eigen::Vector4d q;
+    if (o.IsMap()) {
+      expect_map(o, {"x", "y", "z", "w"}, what + " orientation");
+      q = Eigen::Vector4d(number(required(o, "x", what), "x"), number(required(o, "y", what), "y"),
+                          number(required(o, "z", what), "z"), number(required(o, "w", what), "w"));
+    } else {
+      const auto v = numbers(o, what + " orientation (quaternion x y z w)", 4);
+      q = Eigen::Vector4d(v[0], v[1], v[2], v[3]);
+    }
+    if (q.norm() < 1e-9) fail(o, what + " orientation: zero quaternion");
+    q.normalize();
+    X.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+  }
+  return X;
+}
+
+std::string File::relative_path(const YAML::Node& n, const std::string& what) const {
+  const std::string p = string(n, what);
+  if (p.empty()) fail(n, what + ": empty path");
+  const std::filesystem::path fp(p);
+  if (fp.is_absolute()) return p;
+  return (std::filesystem::path(path_).parent_path() / fp).lexically_normal().string();
+}
+
+}  // namespace anthroplan::yaml

@@ -1,0 +1,23 @@
+# One test executable per module; ctest runs each test case (gtest_discover_tests).
+include(GoogleTest)
+set(ANTHROPLAN_DATA_DIR ${CMAKE_SOURCE_DIR}/data)
+set(ANTHROPLAN_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/tests/data)
+
+function(anthroplan_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE ANTHROPLAN_DATA_DIR="${ANTHROPLAN_DATA_DIR}"
+    ANTHROPLAN_TEST_DATA_DIR="${ANTHROPLAN_TEST_DATA_DIR}" ANTHROPLAN_BINARY="$<TARGET_FILE:anthroplan>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+anthroplan_test(test_geometry SOURCES geometry/test_shape.cpp geometry/test_mesh_io.cpp geometry/test_exact_geometry.cpp
+  LIBS anthroplan_geometry)
+anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.cpp LIBS anthroplan_model)
+anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collision/test_fast_vs_exact.cpp
+  LIBS anthroplan_scene)
+anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
+anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
+add_dependencies(test_cli anthroplan)
