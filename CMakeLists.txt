@@ -47,6 +47,13 @@ target_link_libraries(anthroplan_scene PUBLIC anthroplan_collision PRIVATE yaml-
 add_executable(anthroplan lib/cli/main.cpp lib/cli/check_command.cpp)
 target_link_libraries(anthroplan PRIVATE anthroplan_scene)
 
+# The MotionBenchMaker problems ship as one archive; unpacked into the build tree for tests and benchmarks.
+set(ANTHROPLAN_MBM_DIR ${CMAKE_BINARY_DIR}/mbm)
+if(NOT EXISTS ${ANTHROPLAN_MBM_DIR}/problems)
+  file(ARCHIVE_EXTRACT INPUT ${CMAKE_SOURCE_DIR}/data/external/baxter/mbm-bookshelf-tall-both-arms-easy-medium.tar.bz2
+       DESTINATION ${ANTHROPLAN_MBM_DIR})
+endif()
+
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -33,20 +33,29 @@ struct CollisionWorld::LinkGeometry {
   }
 };
 
+struct CollisionWorld::LinkField {
+  std::once_flag once;
+  std::unique_ptr<EnvironmentGeometry> geometry;
+};
+
 CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environment,
                                const AllowedCollisions& allowed, const CollisionSettings& settings)
     : figure_(figure), environment_(environment), allowed_(allowed),
       env_(std::make_unique<EnvironmentGeometry>(environment, settings.field)) {
   const auto& links = figure.links();
   links_.resize(links.size());
+  link_fields_ = std::make_unique<LinkField[]>(links.size());
   std::vector<std::vector<Vec3>> body_points(figure.bodies().size());
   for (size_t l = 0; l < links.size(); ++l) {
     LinkGeometry& g = links_[l];
     std::vector<Vec3> points;
     for (const PlacedShape& ps : links[l].collision) {
-      const TriangleMesh poly_S = circumscribing_polyhedron(ps.shape);
+      TriangleMesh poly_S = circumscribing_polyhedron(ps.shape);
+      // A link mesh that does not bound a solid (cracks, holes) is replaced by its convex hull, which holds it:
+      // links are solids (FORMATS.md), and the hull keeps "free" true for the mesh.
+      if (ps.shape.type == ShapeType::mesh && !poly_S.is_closed()) poly_S = convex_hull(poly_S.vertices);
       const Pose X_BS = links[l].X_BL * ps.X_FS;
-      const bool closed = ps.shape.type != ShapeType::mesh || poly_S.is_closed();
+      const bool closed = poly_S.is_closed();
       g.polyhedra_B.push_back(poly_S.transformed(X_BS));
       g.closed.push_back(closed);
       for (const Sphere& s : sphere_cover(ps.shape, poly_S, closed)) g.spheres_B.push_back({X_BS * s.center, s.radius});
@@ -102,6 +111,32 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   }
   for (auto& [bodies, ls] : by_pair) q.body_pairs_.push_back({bodies.first, bodies.second, std::move(ls)});
   return q;
+}
+
+const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
+  LinkField& f = link_fields_[link];
+  std::call_once(f.once, [&] {
+    const Link& L = figure_.links()[link];
+    Environment own;
+    own.obstacles.push_back({L.name, {}});
+    // The very polyhedra the exact test uses (hulls included), already in the body frame.
+    for (const TriangleMesh& m : links_[link].polyhedra_B)
+      own.obstacles[0].shapes.push_back({Shape::from_mesh(std::make_shared<const TriangleMesh>(m), L.name), Pose::Identity()});
+    DistanceFieldSettings settings;
+    settings.resolution_m = 0.01;
+    settings.margin_m = 0.1;
+    settings.cap_m = 0.1;
+    settings.max_nodes = 1'000'000;
+    settings.threads = 1;
+    f.geometry = std::make_unique<EnvironmentGeometry>(own, settings);
+  });
+  return *f.geometry;
+}
+
+void CollisionWorld::prepare() const {
+  env_->field_resolution();
+  for (size_t l = 0; l < links_.size(); ++l)
+    if (!links_[l].empty()) link_field(static_cast<int>(l)).field_resolution();
 }
 
 const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].spheres_B; }
@@ -189,17 +224,17 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
   if ((X_WA * ga.bound_B.center - X_WBb * gb.bound_B.center).norm() > ga.bound_B.radius + gb.bound_B.radius)
     return true;
-  // Spheres of b near a's bound, posed once.
-  const Vec3 ca = X_WA * ga.bound_B.center;
-  std::vector<Sphere> near_b;
-  for (const Sphere& s : gb.spheres_B) {
-    const Vec3 c = X_WBb * s.center;
-    if ((c - ca).norm() <= ga.bound_B.radius + s.radius) near_b.push_back({c, s.radius});
-  }
-  for (const Sphere& s : ga.spheres_B) {
-    const Vec3 c = X_WA * s.center;
-    for (const Sphere& t : near_b)
-      if ((c - t.center).squaredNorm() <= (s.radius + t.radius) * (s.radius + t.radius)) return false;
+  // The smaller link's spheres against the larger link's own distance field, in the larger link's body frame.
+  const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
+  const int large = a_small ? b : a;
+  const LinkGeometry& small_g = a_small ? ga : gb;
+  const Pose X_LS = (a_small ? X_WBb : X_WA).inverse() * (a_small ? X_WA : X_WBb);
+  const EnvironmentGeometry& field = link_field(large);
+  for (const Sphere& s : small_g.spheres_B) {
+    const Vec3 c = X_LS * s.center;
+    if (field.distance_lower_bound(c) > s.radius) continue;
+    if (field.signed_distance(c, s.radius) > s.radius) continue;
+    return false;
   }
   return true;
 }

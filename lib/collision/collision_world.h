@@ -4,7 +4,8 @@
 /// Two ways to ask, with identical answers:
 ///  - exact: CGAL on the links' and obstacles' circumscribing polyhedra (spheres and cylinders are slightly
 ///    enlarged, so "free" holds for the real shapes too);
-///  - fast: conservative sphere covers against an Embree-built distance field, then exact Embree point
+///  - fast: conservative sphere covers against an Embree-built distance field of the environment (and, for
+///    link pairs, against a distance field of the other link in its own frame), then exact Embree point
 ///    distances, and the exact CGAL test only where those could not decide. It never says free where the
 ///    exact test says collision, and the fallback makes it agree with the exact test everywhere.
 #include <atomic>
@@ -97,11 +98,18 @@ class CollisionWorld {
   uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
   uint64_t exact_fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
 
+  /// Builds now what the fast path otherwise builds on first use (the distance fields of the environment
+  /// and of every link), so that later queries have even cost. Optional.
+  void prepare() const;
+
   /// The sphere cover of a link in its body's frame (for tests and pictures).
   const std::vector<Sphere>& link_spheres(int link) const;
 
  private:
   struct LinkGeometry;
+  struct LinkField;
+  /// The signed distance field of a link's own polyhedra, in its body frame (built on first use).
+  const EnvironmentGeometry& link_field(int link) const;
   bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const;
   bool link_pair_exact(const FigureState& state, int a, int b) const;
   bool link_env_conservative(const FigureState& state, int link) const;
@@ -113,6 +121,7 @@ class CollisionWorld {
   AllowedCollisions allowed_;
   std::unique_ptr<EnvironmentGeometry> env_;
   std::vector<LinkGeometry> links_;          // per figure link (empty geometry for links without shapes)
+  std::unique_ptr<LinkField[]> link_fields_; // per figure link
   std::vector<Sphere> body_bound_;           // per body, in the body frame, over its links' covers
   std::vector<std::vector<char>> link_obstacle_allowed_;  // per link, per obstacle
   std::vector<char> link_has_allowed_obstacle_;

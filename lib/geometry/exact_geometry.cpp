@@ -6,10 +6,12 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace anthroplan {
 
@@ -154,6 +156,27 @@ double ExactMesh::distance(const TriangleMesh& other, bool other_closed) const {
     }
   }
   return std::sqrt(best);
+}
+
+TriangleMesh convex_hull(const std::vector<Vec3>& points) {
+  std::vector<Point> pts;
+  pts.reserve(points.size());
+  for (const Vec3& p : points) pts.push_back(to_point(p));
+  Mesh hull;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  TriangleMesh out;
+  std::map<Mesh::Vertex_index, int> index;
+  for (auto v : hull.vertices()) {
+    index[v] = static_cast<int>(out.vertices.size());
+    const Point& p = hull.point(v);
+    out.vertices.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (auto f : hull.faces()) {
+    std::vector<int> ids;
+    for (auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) ids.push_back(index[v]);
+    for (size_t k = 1; k + 1 < ids.size(); ++k) out.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+  }
+  return out;
 }
 
 bool meshes_intersect(const TriangleMesh& a, bool a_closed, const TriangleMesh& b, bool b_closed) {

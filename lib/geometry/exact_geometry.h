@@ -37,6 +37,10 @@ class ExactMesh {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The convex hull of `points` as a closed, outward-oriented triangle mesh (CGAL quickhull).
+/// @pre at least 4 points not all in one plane.
+TriangleMesh convex_hull(const std::vector<Vec3>& points);
+
 /// Exact intersection of two meshes given in one frame, containment included for closed ones; for small
 /// meshes (no tree is built unless one bounding box lies inside the other).
 bool meshes_intersect(const TriangleMesh& a, bool a_closed, const TriangleMesh& b, bool b_closed);

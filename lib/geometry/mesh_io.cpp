@@ -46,6 +46,19 @@ class MeshBuilder {
   std::map<std::array<double, 3>, int> index_;
 };
 
+/// Reads three coordinates; strtod accepts "nan" and "inf" so that they are reported as non-finite.
+bool read_xyz(std::istringstream& in, double& x, double& y, double& z) {
+  double* out[3] = {&x, &y, &z};
+  for (double* o : out) {
+    std::string tok;
+    if (!(in >> tok)) return false;
+    char* end = nullptr;
+    *o = std::strtod(tok.c_str(), &end);
+    if (end == tok.c_str() || *end != '\0') return false;
+  }
+  return true;
+}
+
 Vec3 checked_point(const std::string& path, int line, double x, double y, double z, const Vec3& scale) {
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
     throw InputError(path, line, "non-finite vertex coordinate");
@@ -88,7 +101,7 @@ TriangleMesh read_ascii_stl(const std::string& path, const std::string& text, co
     if (!(ls >> word)) continue;
     if (word == "vertex") {
       double x, y, z;
-      if (!(ls >> x >> y >> z)) throw InputError(path, line_no, "expected 'vertex x y z'");
+      if (!read_xyz(ls, x, y, z)) throw InputError(path, line_no, "expected 'vertex x y z'");
       if (in_facet >= 3) throw InputError(path, line_no, "more than 3 vertices in a facet");
       ids[in_facet++] = b.vertex(checked_point(path, line_no, x, y, z, scale));
     } else if (word == "endloop") {
@@ -115,7 +128,7 @@ TriangleMesh read_obj(const std::string& path, const std::string& text, const Ve
     if (!(ls >> word) || word[0] == '#') continue;
     if (word == "v") {
       double x, y, z;
-      if (!(ls >> x >> y >> z)) throw InputError(path, line_no, "expected 'v x y z'");
+      if (!read_xyz(ls, x, y, z)) throw InputError(path, line_no, "expected 'v x y z'");
       ids.push_back(b.vertex(checked_point(path, line_no, x, y, z, scale)));
     } else if (word == "f") {
       std::vector<int> face;
@@ -151,7 +164,11 @@ TriangleMesh read_off(const std::string& path, const std::string& text, const Ve
   MeshBuilder b;
   for (long i = 0; i < nv; ++i) {
     double x, y, z;
-    if (!(in >> x >> y >> z)) throw InputError(path, 0, "truncated OFF: vertex " + std::to_string(i));
+    std::string line;
+    std::istringstream ls;
+    do { if (!std::getline(in, line)) break; } while (line.find_first_not_of(" \t\r") == std::string::npos);
+    ls.str(line);
+    if (!read_xyz(ls, x, y, z)) throw InputError(path, 0, "truncated or malformed OFF: vertex " + std::to_string(i));
     ids.push_back(b.vertex(checked_point(path, 0, x, y, z, scale)));
   }
   for (long f = 0; f < nf; ++f) {

@@ -49,7 +49,7 @@ struct PlacedShape {
 /// A closed polyhedron, in S, that contains the shape: boxes and meshes as they are, cylinders as a
 /// circumscribing 32-gon prism, spheres as a circumscribing subdivided icosahedron. Free for the polyhedron
 /// implies free for the real shape; the polyhedron exceeds the shape by at most 0.5% of the radius
-/// (cylinder) or 1.5% (sphere).
+/// (cylinder) or 2% (sphere).
 TriangleMesh circumscribing_polyhedron(const Shape& shape);
 
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, 5.1.5). O(1).

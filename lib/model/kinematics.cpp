@@ -1,25 +1,41 @@
 #include "model/kinematics.h"
 
+#include <cmath>
+
 namespace anthroplan {
 
 namespace {
 
-/// Motion of a joint at value v, in the joint frame.
-inline Pose joint_motion(const Joint& J, double v) {
-  Pose M = Pose::Identity();
-  if (J.type == JointType::prismatic) {
-    M.translation() = J.axis * v;
-  } else if (J.type != JointType::fixed) {
-    M.linear() = Eigen::AngleAxisd(v, J.axis).toRotationMatrix();
+/// R * Rot(axis, v) for a unit axis; coordinate axes (the common case) mix two columns only.
+inline Eigen::Matrix3d rotate_about(const Eigen::Matrix3d& R, const Vec3& axis, double v) {
+  const double c = std::cos(v), s = std::sin(v);
+  Eigen::Matrix3d out;
+  if (axis.x() == 0 && axis.y() == 0) {  // +-z
+    const double sz = axis.z() > 0 ? s : -s;
+    out.col(0) = c * R.col(0) + sz * R.col(1);
+    out.col(1) = c * R.col(1) - sz * R.col(0);
+    out.col(2) = R.col(2);
+  } else if (axis.y() == 0 && axis.z() == 0) {  // +-x
+    const double sx = axis.x() > 0 ? s : -s;
+    out.col(0) = R.col(0);
+    out.col(1) = c * R.col(1) + sx * R.col(2);
+    out.col(2) = c * R.col(2) - sx * R.col(1);
+  } else if (axis.x() == 0 && axis.z() == 0) {  // +-y
+    const double sy = axis.y() > 0 ? s : -s;
+    out.col(0) = c * R.col(0) - sy * R.col(2);
+    out.col(1) = R.col(1);
+    out.col(2) = c * R.col(2) + sy * R.col(0);
+  } else {
+    out = R * Eigen::AngleAxisd(v, axis).toRotationMatrix();
   }
-  return M;
+  return out;
 }
 
 }  // namespace
 
 void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureState& state) {
   const auto& joints = figure.joints();
-  state.X_WB.resize(figure.bodies().size());
+  if (state.X_WB.size() != figure.bodies().size()) state.X_WB.assign(figure.bodies().size(), Pose::Identity());
   state.joint_value.assign(joints.size(), 0.0);
   // Bodies without a moving joint are fixed to the world at identity.
   for (size_t b = 0; b < figure.bodies().size(); ++b)
@@ -40,8 +56,26 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
   }
   for (size_t j = 0; j < joints.size(); ++j) {
     const Joint& J = joints[j];
-    const Pose X_WP = J.parent_body >= 0 ? state.X_WB[J.parent_body] : Pose::Identity();
-    state.X_WB[J.child_body] = X_WP * J.X_PJ * joint_motion(J, state.joint_value[j]);
+    const double v = state.joint_value[j];
+    Pose& X_WC = state.X_WB[J.child_body];
+    Eigen::Matrix3d R_WJ;
+    Vec3 p_WJ;
+    if (J.parent_body >= 0) {
+      const Pose& X_WP = state.X_WB[J.parent_body];
+      R_WJ.noalias() = X_WP.linear() * J.X_PJ.linear();
+      p_WJ.noalias() = X_WP.linear() * J.X_PJ.translation();
+      p_WJ += X_WP.translation();
+    } else {
+      R_WJ = J.X_PJ.linear();
+      p_WJ = J.X_PJ.translation();
+    }
+    if (J.type == JointType::prismatic) {
+      X_WC.linear() = R_WJ;
+      X_WC.translation() = p_WJ + R_WJ * (J.axis * v);
+    } else {
+      X_WC.linear() = rotate_about(R_WJ, J.axis, v);
+      X_WC.translation() = p_WJ;
+    }
   }
 }
 

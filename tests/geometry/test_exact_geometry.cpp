@@ -1,1 +1,64 @@
 #include <gtest/gtest.h>
+
+#include "geometry/exact_geometry.h"
+
+namespace anthroplan {
+namespace {
+
+TriangleMesh box_at(const Vec3& size, const Vec3& centre) {
+  Pose X = Pose::Identity();
+  X.translation() = centre;
+  return circumscribing_polyhedron(Shape::box(size)).transformed(X);
+}
+
+TEST(ExactMesh, SurfacesThatCrossIntersect) {
+  const ExactMesh a(box_at(Vec3(1, 1, 1), Vec3::Zero()));
+  EXPECT_TRUE(a.closed());
+  EXPECT_TRUE(a.intersects(box_at(Vec3(1, 1, 1), Vec3(0.9, 0, 0)), true));
+  EXPECT_FALSE(a.intersects(box_at(Vec3(1, 1, 1), Vec3(1.1, 0, 0)), true));
+}
+
+TEST(ExactMesh, TouchingCountsAsIntersecting) {
+  const ExactMesh a(box_at(Vec3(1, 1, 1), Vec3::Zero()));
+  EXPECT_TRUE(a.intersects(box_at(Vec3(1, 1, 1), Vec3(1.0, 0, 0)), true));
+}
+
+TEST(ExactMesh, ContainmentEitherWayIsIntersection) {
+  const ExactMesh big(box_at(Vec3(2, 2, 2), Vec3::Zero()));
+  const TriangleMesh small = box_at(Vec3(0.1, 0.1, 0.1), Vec3(0.2, 0.3, -0.1));
+  EXPECT_TRUE(big.intersects(small, true));          // small inside big
+  const ExactMesh small_exact(small);
+  EXPECT_TRUE(small_exact.intersects(box_at(Vec3(2, 2, 2), Vec3::Zero()), true));  // big around small
+  EXPECT_TRUE(meshes_intersect(big.mesh(), true, small, true));
+  EXPECT_TRUE(meshes_intersect(small, true, big.mesh(), true));
+  EXPECT_FALSE(meshes_intersect(small, true, box_at(Vec3(0.1, 0.1, 0.1), Vec3(1, 1, 1)), true));
+}
+
+TEST(ExactMesh, DistanceBetweenBoxesIsTheGap) {
+  const ExactMesh a(box_at(Vec3(1, 1, 1), Vec3::Zero()));
+  EXPECT_NEAR(a.distance(box_at(Vec3(1, 1, 1), Vec3(1.25, 0, 0)), true), 0.25, 1e-12);
+  // Edge to edge: boxes offset diagonally in x and y.
+  EXPECT_NEAR(a.distance(box_at(Vec3(1, 1, 1), Vec3(1.3, 1.4, 0)), true), std::hypot(0.3, 0.4), 1e-12);
+  EXPECT_EQ(a.distance(box_at(Vec3(1, 1, 1), Vec3(0.5, 0, 0)), true), 0.0);
+}
+
+TEST(ExactMesh, ContainsAndSurfaceDistance) {
+  const ExactMesh a(box_at(Vec3(1, 1, 1), Vec3::Zero()));
+  EXPECT_TRUE(a.contains(Vec3(0.1, 0.2, 0.3)));
+  EXPECT_FALSE(a.contains(Vec3(0.6, 0, 0)));
+  EXPECT_NEAR(a.surface_distance(Vec3(0.1, 0, 0)), 0.4, 1e-12);
+  EXPECT_NEAR(a.surface_distance(Vec3(1.5, 0, 0)), 1.0, 1e-12);
+}
+
+TEST(ExactMesh, OpenMeshHasNoInside) {
+  TriangleMesh sheet;
+  sheet.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const ExactMesh s(sheet);
+  EXPECT_FALSE(s.closed());
+  EXPECT_TRUE(s.intersects(box_at(Vec3(0.1, 0.1, 0.1), Vec3(0, 0, 0.04)), true));
+  EXPECT_FALSE(s.intersects(box_at(Vec3(0.1, 0.1, 0.1), Vec3(0, 0, 0.06)), true));
+}
+
+}  // namespace
+}  // namespace anthroplan

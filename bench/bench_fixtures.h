@@ -1,0 +1,43 @@
+#pragma once
+// Shared set-up of the benchmarks: figures in their scenes and fixed sets of configurations.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "core/rng.h"
+#include "scene/problem.h"
+
+namespace anthroplan::bench {
+
+struct Scenario {
+  Problem problem;
+  std::unique_ptr<CollisionWorld> world;
+  std::vector<Eigen::VectorXd> random;  ///< uniform in the joint limits
+  std::vector<Eigen::VectorXd> valid;   ///< uniform, kept when collision-free (exact)
+};
+
+inline Eigen::VectorXd random_configuration(const Figure& f, Rng& rng) {
+  Eigen::VectorXd q(f.dof_count());
+  for (int i = 0; i < f.dof_count(); ++i) q[i] = rng.uniform(f.lower(i), f.upper(i));
+  return q;
+}
+
+inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
+  Scenario s;
+  s.problem = std::move(problem);
+  s.world = std::make_unique<CollisionWorld>(*s.problem.figure, s.problem.scene.environment, s.problem.scene.allowed);
+  s.world->prepare();
+  Rng rng(seed);
+  FigureState state;
+  while (static_cast<int>(s.random.size()) < count || static_cast<int>(s.valid.size()) < count) {
+    Eigen::VectorXd q = random_configuration(*s.problem.figure, rng);
+    forward_kinematics(*s.problem.figure, q, state);
+    const bool free = !s.world->in_collision_exact(state, s.world->full_query());
+    if (static_cast<int>(s.random.size()) < count) s.random.push_back(q);
+    if (free && static_cast<int>(s.valid.size()) < count) s.valid.push_back(q);
+  }
+  return s;
+}
+
+}  // namespace anthroplan::bench
