@@ -9,7 +9,8 @@ function(anthroplan_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE ANTHROPLAN_DATA_DIR="${ANTHROPLAN_DATA_DIR}"
-    ANTHROPLAN_TEST_DATA_DIR="${ANTHROPLAN_TEST_DATA_DIR}" ANTHROPLAN_BINARY="$<TARGET_FILE:anthroplan>")
+    ANTHROPLAN_TEST_DATA_DIR="${ANTHROPLAN_TEST_DATA_DIR}" ANTHROPLAN_BINARY="$<TARGET_FILE:anthroplan>"
+    ANTHROPLAN_MBM_DIR="${ANTHROPLAN_MBM_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

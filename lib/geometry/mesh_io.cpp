@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -109,9 +110,10 @@ TriangleMesh read_ascii_stl(const std::string& path, const std::string& text, co
       b.triangle(ids[0], ids[1], ids[2]);
       in_facet = 0;
     } else if (word != "solid" && word != "facet" && word != "outer" && word != "endfacet" && word != "endsolid") {
-      throw InputError(path, line_no, "unexpected '" + word + "' in ASCII STL");
+      throw InputError(path, line_no, "unexpected '" + word.substr(0, 40) + "' in ASCII STL");
     }
   }
+  if (in_facet != 0) throw InputError(path, line_no, "ASCII STL ends inside a facet (no 'endloop')");
   return b.take();
 }
 
@@ -134,12 +136,12 @@ TriangleMesh read_obj(const std::string& path, const std::string& text, const Ve
       std::vector<int> face;
       std::string tok;
       while (ls >> tok) {
-        int v = 0;
-        try {
-          v = std::stoi(tok.substr(0, tok.find('/')));
-        } catch (const std::exception&) {
+        const std::string index = tok.substr(0, tok.find('/'));
+        char* end = nullptr;
+        const long v_long = std::strtol(index.c_str(), &end, 10);
+        if (index.empty() || *end != '\0' || v_long > 1'000'000'000 || v_long < -1'000'000'000)
           throw InputError(path, line_no, "bad face index '" + tok + "'");
-        }
+        int v = static_cast<int>(v_long);
         if (v < 0) v = static_cast<int>(ids.size()) + 1 + v;
         if (v < 1 || v > static_cast<int>(ids.size()))
           throw InputError(path, line_no, "face index " + tok + " out of range (" + std::to_string(ids.size()) + " vertices)");
@@ -173,7 +175,7 @@ TriangleMesh read_off(const std::string& path, const std::string& text, const Ve
   }
   for (long f = 0; f < nf; ++f) {
     int n;
-    if (!(in >> n) || n < 3) throw InputError(path, 0, "truncated or bad OFF face " + std::to_string(f));
+    if (!(in >> n) || n < 3 || n > nv) throw InputError(path, 0, "truncated or bad OFF face " + std::to_string(f));
     std::vector<int> face(n);
     for (int k = 0; k < n; ++k) {
       if (!(in >> face[k]) || face[k] < 0 || face[k] >= nv)
@@ -193,7 +195,7 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
   if (!scale.allFinite() || (scale.array() == 0).any())
     throw InputError(path, 0, "mesh scale must be finite and non-zero");
   std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, 0, "cannot open mesh file");
+  if (!std::filesystem::is_regular_file(path) || !file) throw InputError(path, 0, "cannot open mesh file (missing or not a file)");
   std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::string ext = lower_extension(path);
   TriangleMesh mesh;
@@ -203,7 +205,11 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
     if (bytes.size() >= 84) {
       uint32_t count = 0;
       std::memcpy(&count, bytes.data() + 80, 4);
-      binary = (84ull + 50ull * count == bytes.size()) || bytes.compare(0, 5, "solid") != 0;
+      // ASCII only if it starts with "solid", has a "facet" soon after, and no NUL bytes in its first 1 KiB.
+      const std::string head = bytes.substr(0, 1024);
+      const bool looks_ascii = bytes.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos &&
+                               head.find('\0') == std::string::npos;
+      binary = (84ull + 50ull * count == bytes.size()) || !looks_ascii;
     } else {
       binary = bytes.compare(0, 5, "solid") != 0;
     }

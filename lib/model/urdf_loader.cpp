@@ -54,14 +54,33 @@ void check_numbers(const std::string& path, const TiXmlElement* e, const char* a
                                          std::to_string(count) + " numbers, got " + std::to_string(values.size()));
 }
 
+void require_attribute(const std::string& path, const TiXmlElement* e, const char* attribute) {
+  if (!e->Attribute(attribute))
+    throw InputError(path, e->Row(), std::string("<") + e->Value() + "> needs the attribute '" + attribute + "'");
+}
+
 void check_geometry(const std::string& path, const TiXmlElement* geometry) {
-  for (const TiXmlElement* g = geometry->FirstChildElement(); g; g = g->NextSiblingElement()) {
-    const std::string kind = g->Value();
-    if (kind == "box") check_numbers(path, g, "size", 3, true);
-    else if (kind == "cylinder") { check_numbers(path, g, "radius", 1, true); check_numbers(path, g, "length", 1, true); }
-    else if (kind == "sphere") check_numbers(path, g, "radius", 1, true);
-    else if (kind == "mesh") check_numbers(path, g, "scale", 3, false);
-    else throw InputError(path, g->Row(), "unknown geometry <" + kind + ">: expected box, cylinder, sphere or mesh");
+  const TiXmlElement* g = geometry->FirstChildElement();
+  if (!g) throw InputError(path, geometry->Row(), "empty <geometry>: expected box, cylinder, sphere or mesh");
+  if (g->NextSiblingElement())
+    throw InputError(path, g->NextSiblingElement()->Row(), "more than one shape in one <geometry>: use one <collision> per shape");
+  const std::string kind = g->Value();
+  if (kind == "box") {
+    require_attribute(path, g, "size");
+    check_numbers(path, g, "size", 3, true);
+  } else if (kind == "cylinder") {
+    require_attribute(path, g, "radius");
+    require_attribute(path, g, "length");
+    check_numbers(path, g, "radius", 1, true);
+    check_numbers(path, g, "length", 1, true);
+  } else if (kind == "sphere") {
+    require_attribute(path, g, "radius");
+    check_numbers(path, g, "radius", 1, true);
+  } else if (kind == "mesh") {
+    require_attribute(path, g, "filename");
+    check_numbers(path, g, "scale", 3, false);
+  } else {
+    throw InputError(path, g->Row(), "unknown geometry <" + kind + ">: expected box, cylinder, sphere or mesh");
   }
 }
 
@@ -112,7 +131,11 @@ UrdfDocument read_document(const std::string& path) {
           check_numbers(path, o, "xyz", 3, false);
           check_numbers(path, o, "rpy", 3, false);
         }
-        if (const TiXmlElement* g = c->FirstChildElement("geometry"); g && ck == "collision") check_geometry(path, g);
+        if (ck == "collision") {
+          const TiXmlElement* g = c->FirstChildElement("geometry");
+          if (!g) throw InputError(path, c->Row(), "<collision> without <geometry>");
+          check_geometry(path, g);
+        }
       }
     }
   }
@@ -120,7 +143,7 @@ UrdfDocument read_document(const std::string& path) {
 }
 
 std::vector<std::pair<std::string, std::string>> read_srdf(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, 0, "cannot open SRDF file");
+  if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open SRDF file (missing or not a file)");
   TiXmlDocument doc;
   if (!doc.LoadFile(path.c_str()))
     throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
@@ -185,7 +208,7 @@ std::string resolve_mesh_path(const std::string& filename, const std::string& ur
 
 Figure load_figure(const FigureSource& source) {
   const std::string& path = source.urdf_path;
-  if (!fs::exists(path)) throw InputError(path, 0, "cannot open URDF file");
+  if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open URDF file (missing or not a file)");
   const UrdfDocument doc = read_document(path);
   std::ifstream in(path);
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

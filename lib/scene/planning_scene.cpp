@@ -159,7 +159,7 @@ PlanningScene load_planning_scene(const std::string& path, const SceneFrames& fr
           const std::string s = f.string(op, where + " operation");
           if (s != "0" && s != "add" && s != "ADD") f.fail(op, where + ": operation '" + s + "': expected add (0)");
         }
-        if (const YAML::Node pl = o["planes"]; pl && pl.size() > 0)
+        if (const YAML::Node pl = o["planes"]; pl && !pl.IsNull() && !(pl.IsSequence() && pl.size() == 0))
           f.fail(pl, where + ": plane shapes are not supported (use a thin box)");
         const Pose X_WO = frame_pose(f, o, frames, where) * (o["pose"] ? f.pose(o["pose"], where + " pose") : Pose::Identity());
         read_shapes(f, o, "primitives", "primitive_poses", X_WO, where, false, obstacle);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 
 #include "core/error.h"
 #include "scene/yaml_reader.h"
@@ -59,6 +60,9 @@ std::vector<std::pair<std::string, double>> read_named(const yaml::File& f, cons
   std::vector<std::pair<std::string, double>> out;
   if (n.IsNull()) return out;
   if (!n.IsMap()) f.fail(n, what + ": expected a map of joint name to value");
+  std::set<std::string> seen;
+  for (const auto& kv : n)
+    if (!seen.insert(kv.first.Scalar()).second) f.fail(kv.first, what + ": joint '" + kv.first.Scalar() + "' given twice");
   for (const auto& kv : n) out.emplace_back(kv.first.Scalar(), f.number(kv.second, what + " " + kv.first.Scalar()));
   return out;
 }
@@ -119,7 +123,11 @@ Problem load_problem(const std::string& path, const std::vector<std::string>& pa
   if (root["base"]) p.figure_source.base = read_base(f, root["base"]);
   p.figure_source.package_paths = package_paths;
   if (root["scene"]) p.scene_path = f.relative_path(root["scene"], "scene");
-  if (root["groups"]) p.groups_path = f.relative_path(root["groups"], "groups");
+  if (root["groups"]) {
+    p.groups_path = f.relative_path(root["groups"], "groups");
+    if (!std::filesystem::is_regular_file(p.groups_path))
+      f.fail(root["groups"], "groups file '" + p.groups_path + "' not found");
+  }
   const bool has_request = static_cast<bool>(root["request"]);
   if (has_request && (root["start"] || root["goal"]))
     f.fail(root["request"], "give either request or start/goal, not both");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "core/error.h"
 
@@ -10,7 +11,7 @@ namespace anthroplan::yaml {
 
 File::File(std::string path) : path_(std::move(path)) {
   std::ifstream in(path_);
-  if (!in) throw InputError(path_, 0, "cannot open file");
+  if (!std::filesystem::is_regular_file(path_) || !in) throw InputError(path_, 0, "cannot open file (missing or not a file)");
   try {
     root_ = YAML::Load(in);
   } catch (const YAML::Exception& e) {
@@ -23,8 +24,10 @@ void File::fail(const YAML::Node& at, const std::string& what) const { throw Inp
 
 void File::expect_map(const YAML::Node& n, std::initializer_list<const char*> allowed, const std::string& where) const {
   if (!n.IsMap()) fail(n, where + ": expected a map");
+  std::set<std::string> seen;
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "' in " + where);
     bool ok = false;
     for (const char* a : allowed) ok = ok || key == a;
     if (!ok) {

@@ -1,1 +1,114 @@
+// `anthroplan check` end to end: the shipped problems, and a corpus of broken inputs (tests/data/broken).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace anthroplan {
+namespace {
+
+struct CommandRun {
+  int exit_code = -1;
+  bool signalled = false;
+  std::string out, err;
+};
+
+/// Runs the anthroplan binary with `args` (a shell word list) in `cwd`.
+CommandRun run_anthroplan(const std::string& args, const std::string& cwd) {
+  test::TempDir tmp;
+  const std::string out = tmp.path() + "/out", err = tmp.path() + "/err";
+  const std::string cmd = "cd '" + cwd + "' && '" ANTHROPLAN_BINARY "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  CommandRun r;
+  r.signalled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 128);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+struct Case {
+  std::string args;
+  int expected_exit;
+  std::string substring;
+};
+
+std::vector<Case> read_manifest(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<Case> cases;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::istringstream ls(line);
+    Case c;
+    std::string code;
+    std::getline(ls, c.args, '\t');
+    std::getline(ls, code, '\t');
+    std::getline(ls, c.substring);
+    c.expected_exit = std::stoi(code);
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+TEST(CheckCommand, BrokenInputsGiveAClearErrorAndExitTwoNeverACrash) {
+  const auto cases = read_manifest(test::kTestData + "/broken/manifest.tsv");
+  ASSERT_GE(cases.size(), 40u);
+  int broken = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const CommandRun r = run_anthroplan(c.args, test::kTestData);
+    EXPECT_FALSE(r.signalled) << r.err;
+    EXPECT_EQ(r.exit_code, c.expected_exit) << r.err;
+    EXPECT_NE(r.err.find(c.substring), std::string::npos) << "stderr: " << r.err;
+    broken += c.expected_exit == 2;
+  }
+  EXPECT_GE(broken, 40);
+}
+
+TEST(CheckCommand, BadCommandLinesExitTwo) {
+  EXPECT_EQ(run_anthroplan("", test::kTestData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("frobnicate", test::kTestData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("check", test::kTestData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("check --urdf x.urdf", test::kTestData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("check broken/ok/problem.yaml --bogus", test::kTestData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("check --help", test::kTestData).exit_code, 0);
+}
+
+TEST(CheckCommand, ValidMotionBenchMakerProblemPrintsFigureObstaclesAndClearance) {
+  const std::string dir = ANTHROPLAN_MBM_DIR "/problems/bookshelf_tall_both_arms_easy_baxter/";
+  const CommandRun r = run_anthroplan("check --urdf " + test::kBaxterMbmUrdf + " --srdf " + test::kBaxterSrdf + " --scene " +
+                                   dir + "scene0001.yaml --request " + dir + "request0001.yaml",
+                               test::kTestData);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("14 DOF"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("shelf_bottom"), std::string::npos);
+  EXPECT_NE(r.out.find("start   valid"), std::string::npos);
+  EXPECT_NE(r.out.find("clearance"), std::string::npos);
+  EXPECT_NE(r.err.find("ignoring joints"), std::string::npos);  // head_pan and the gripper joints
+}
+
+TEST(CheckCommand, AGoalInCollisionExitsOneAndNamesThePair) {
+  test::TempDir dir;
+  const std::string ok = test::kTestData + "/broken/ok/";
+  dir.file("scene.yaml", "world:\n  collision_objects:\n    - id: post\n      primitives: [{type: box, dimensions: [0.2, 0.2, 3]}]\n"
+                         "      primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]\n");
+  const std::string problem = dir.file("p.yaml", "format: anthroplan-problem/1\nfigure: " + ok + "arm.urdf\nscene: scene.yaml\n"
+                                                 "start: {j1: 0.1}\ngoal: {j1: 1.0}\n");
+  const CommandRun r = run_anthroplan("check " + problem, test::kTestData);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("INVALID"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("obstacle 'post'"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace anthroplan

@@ -1,1 +1,160 @@
 #include <gtest/gtest.h>
+
+#include "collision/collision_fixtures.h"
+#include "model/tiny_arm.h"
+#include "model/urdf_loader.h"
+
+namespace anthroplan {
+namespace {
+
+using test::TempDir;
+
+/// A single 0.2 m cube link on a planar base, so that the base position moves it around.
+struct CubeFigure {
+  TempDir dir;
+  std::unique_ptr<Figure> figure;
+  CubeFigure() {
+    FigureSource s;
+    s.urdf_path = dir.file("cube.urdf", R"(<robot name="cube"><link name="cube"><collision><geometry><box size="0.2 0.2 0.2"/></geometry></collision></link></robot>)");
+    s.base.type = BaseSpec::Type::planar;
+    s.base.x_lo = -5; s.base.x_hi = 5; s.base.y_lo = -5; s.base.y_hi = 5;
+    figure = std::make_unique<Figure>(load_figure(s));
+  }
+  FigureState at(double x, double y) const {
+    Eigen::VectorXd q(3);
+    q << x, y, 0;
+    FigureState st;
+    forward_kinematics(*figure, q, st);
+    return st;
+  }
+};
+
+Environment one(const Shape& shape, const Vec3& where, const std::string& id = "thing") {
+  Environment env;
+  env.obstacles.push_back({id, {PlacedShape{shape, pose_from_xyz_rpy(where, Vec3::Zero())}}});
+  return env;
+}
+
+TEST(CollisionWorld, CubeAgainstABoxAtKnownPositions) {
+  const CubeFigure cube;
+  const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
+  for (double x : {0.0, 0.5, 0.79, 0.81, 1.0, 1.19, 1.21, 2.0}) {
+    const bool expected = std::abs(x - 1.0) <= 0.2;
+    const FigureState s = cube.at(x, 0);
+    EXPECT_EQ(world.in_collision_exact(s, world.full_query()), expected) << x;
+    EXPECT_EQ(world.in_collision(s, world.full_query()), expected) << x;
+  }
+  std::vector<Contact> contacts;
+  EXPECT_TRUE(world.in_collision_exact(cube.at(0.9, 0), world.full_query(), &contacts));
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(world.describe(contacts[0]), "cube - obstacle 'thing'");
+}
+
+TEST(CollisionWorld, ALinkWhollyInsideAnObstacleCollidesAndSoDoesAnObstacleInsideALink) {
+  const CubeFigure cube;
+  const CollisionWorld big(*cube.figure, one(Shape::box(Vec3(2, 2, 2)), Vec3::Zero()));
+  EXPECT_TRUE(big.in_collision_exact(cube.at(0.3, 0.2), big.full_query()));
+  EXPECT_TRUE(big.in_collision(cube.at(0.3, 0.2), big.full_query()));
+  const CollisionWorld small(*cube.figure, one(Shape::sphere(0.02), Vec3(0.5, 0.5, 0)));
+  EXPECT_TRUE(small.in_collision_exact(cube.at(0.52, 0.49), small.full_query()));
+  EXPECT_TRUE(small.in_collision(cube.at(0.52, 0.49), small.full_query()));
+  EXPECT_FALSE(small.in_collision(cube.at(0.0, 0.0), small.full_query()));
+  // A closed obstacle mesh holding the cube.
+  Environment shell;
+  auto mesh = std::make_shared<const TriangleMesh>(circumscribing_polyhedron(Shape::box(Vec3(3, 3, 3))));
+  shell.obstacles.push_back({"shell", {PlacedShape{Shape::from_mesh(mesh, "shell"), Pose::Identity()}}});
+  const CollisionWorld inside(*cube.figure, shell);
+  EXPECT_TRUE(inside.in_collision_exact(cube.at(0.1, 0.1), inside.full_query()));
+  EXPECT_TRUE(inside.in_collision(cube.at(0.1, 0.1), inside.full_query()));
+}
+
+TEST(CollisionWorld, AllowedCollisionMatrixSkipsLinkObstaclePairs) {
+  const CubeFigure cube;
+  AllowedCollisions acm;
+  acm.allow("cube", "thing");
+  const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)), acm);
+  EXPECT_FALSE(world.in_collision_exact(cube.at(1.0, 0), world.full_query()));
+  EXPECT_FALSE(world.in_collision(cube.at(1.0, 0), world.full_query()));
+}
+
+TEST(CollisionWorld, SelfCollisionOfTheTinyArmFoldedBackOnItsBase) {
+  TempDir dir;
+  FigureSource s;
+  s.urdf_path = dir.file("tiny.urdf", test::kTinyArmUrdf);
+  const Figure f = load_figure(s);
+  const CollisionWorld world(f, Environment{});
+  FigureState st;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+  forward_kinematics(f, q, st);
+  EXPECT_FALSE(world.in_collision_exact(st, world.full_query()));
+  EXPECT_FALSE(world.in_collision(st, world.full_query()));
+  q[1] = 1.95;  // fold the lower link down towards the base box (upper at z=0.5, lower 0.3 m out)
+  forward_kinematics(f, q, st);
+  const bool exact = world.in_collision_exact(st, world.full_query());
+  EXPECT_EQ(world.in_collision(st, world.full_query()), exact);
+  // Allowing the pair in the scene's matrix removes it.
+  AllowedCollisions acm;
+  acm.allow("base", "lower");
+  acm.allow("base", "tool");
+  const CollisionWorld allowed(f, Environment{}, acm);
+  EXPECT_FALSE(allowed.in_collision_exact(st, allowed.full_query()));
+  EXPECT_LT(allowed.full_query().self_pairs().size(), world.full_query().self_pairs().size());
+}
+
+TEST(CollisionWorld, CountsChecks) {
+  const CubeFigure cube;
+  const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
+  for (int i = 0; i < 5; ++i) world.in_collision(cube.at(0.1 * i, 0), world.full_query());
+  for (int i = 0; i < 3; ++i) world.in_collision_exact(cube.at(0.1 * i, 0), world.full_query());
+  EXPECT_EQ(world.checks(), 8u);
+}
+
+TEST(Clearance, CubeToBoxIsTheGap) {
+  const CubeFigure cube;
+  const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
+  const FigureState s = cube.at(0.3, 0.05);
+  const DistanceBound b = world.link_clearance(s, 0);
+  const double exact = world.link_clearance_exact(s, 0);
+  EXPECT_NEAR(exact, 0.5, 1e-12);
+  EXPECT_LE(b.lower_m, exact);
+  EXPECT_GE(b.upper_m, exact);
+  EXPECT_LT(b.upper_m - b.lower_m, 0.05);
+}
+
+/// The interval holds the exact (CGAL) distance on random collision-free poses; report its typical width.
+void expect_bounds_hold(const CollisionWorld& world, int wanted, uint64_t seed) {
+  const Figure& f = world.figure();
+  Rng rng(seed);
+  FigureState state;
+  std::vector<double> widths;
+  for (int tries = 0; static_cast<int>(widths.size()) < wanted && tries < 50 * wanted; ++tries) {
+    forward_kinematics(f, test::random_configuration(f, rng), state);
+    if (world.in_collision_exact(state, world.full_query())) continue;
+    for (int link : world.full_query().environment_links()) {
+      const DistanceBound b = world.link_clearance(state, link);
+      const double exact = world.link_clearance_exact(state, link);
+      ASSERT_LE(b.lower_m, exact + 1e-9) << f.links()[link].name;
+      ASSERT_GE(b.upper_m, exact - 1e-9) << f.links()[link].name;
+      if (exact < 0.1) widths.push_back(b.upper_m - b.lower_m);
+    }
+  }
+  ASSERT_FALSE(widths.empty());
+  std::sort(widths.begin(), widths.end());
+  std::cout << "clearance interval width for links within 0.1 m: median " << widths[widths.size() / 2]
+            << " m, 90th percentile " << widths[widths.size() * 9 / 10] << " m over " << widths.size() << "\n";
+  EXPECT_LT(widths[widths.size() / 2], 0.03);
+}
+
+TEST(Clearance, IntervalHoldsTheExactDistanceForBaxterInABookshelf) {
+  const Problem p = test::baxter_problem(test::kMbmEasy, 12);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_bounds_hold(world, 300, 9);
+}
+
+TEST(Clearance, IntervalHoldsTheExactDistanceForTheHumanInClutter) {
+  const test::HumanInClutter h(3, 25);
+  expect_bounds_hold(*h.world, 300, 10);
+}
+
+}  // namespace
+}  // namespace anthroplan

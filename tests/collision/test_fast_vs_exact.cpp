@@ -1,1 +1,93 @@
+// The fast query against the exact CGAL oracle on many random poses (issue: >= 100,000 configurations).
 #include <gtest/gtest.h>
+
+#include "collision/collision_fixtures.h"
+
+namespace anthroplan {
+namespace {
+
+struct Tally {
+  long configurations = 0, exact_collisions = 0, fast_free_but_colliding = 0, disagreements = 0;
+  long tier_free_but_colliding = 0, tier_undecided = 0;
+};
+
+/// Compares, at q: fast vs exact, and the conservative tiers alone vs exact.
+void compare(const CollisionWorld& world, const Eigen::VectorXd& q, FigureState& state, Tally& t) {
+  forward_kinematics(world.figure(), q, state);
+  const bool exact = world.in_collision_exact(state, world.full_query());
+  const bool fast = world.in_collision(state, world.full_query());
+  const bool maybe = world.maybe_in_collision(state, world.full_query());
+  ++t.configurations;
+  t.exact_collisions += exact;
+  t.fast_free_but_colliding += (exact && !fast);
+  t.disagreements += (exact != fast);
+  t.tier_free_but_colliding += (exact && !maybe);
+  t.tier_undecided += (!exact && maybe);
+}
+
+/// Random configurations, plus configurations on both sides of the free/colliding boundary found by
+/// bisection between a free and a colliding one (where a conservative test is most likely to be wrong).
+Tally sweep(const CollisionWorld& world, int uniform, int boundary_pairs, uint64_t seed) {
+  const Figure& f = world.figure();
+  Rng rng(seed);
+  FigureState state;
+  Tally t;
+  std::vector<Eigen::VectorXd> free_qs, hit_qs;
+  for (int i = 0; i < uniform; ++i) {
+    const Eigen::VectorXd q = test::random_configuration(f, rng);
+    compare(world, q, state, t);
+    forward_kinematics(f, q, state);
+    (world.in_collision_exact(state, world.full_query()) ? hit_qs : free_qs).push_back(q);
+  }
+  for (int i = 0; i < boundary_pairs && !free_qs.empty() && !hit_qs.empty(); ++i) {
+    Eigen::VectorXd lo = free_qs[i % free_qs.size()], hi = hit_qs[(i * 7) % hit_qs.size()];
+    for (int step = 0; step < 16; ++step) {
+      const Eigen::VectorXd mid = 0.5 * (lo + hi);
+      forward_kinematics(f, mid, state);
+      (world.in_collision_exact(state, world.full_query()) ? hi : lo) = mid;
+    }
+    for (double s : {-1e-3, -1e-4, 0.0, 1e-4, 1e-3}) compare(world, lo + s * (hi - lo).normalized(), state, t);
+  }
+  return t;
+}
+
+void expect_conservative_and_agreeing(const Tally& t, const std::string& what) {
+  SCOPED_TRACE(what);
+  EXPECT_EQ(t.fast_free_but_colliding, 0);
+  EXPECT_EQ(t.tier_free_but_colliding, 0);  // the tiers alone never prove a colliding pose free
+  EXPECT_LE(t.disagreements, t.configurations / 1000);  // >= 99.9% agreement
+  EXPECT_GT(t.exact_collisions, 0);
+  EXPECT_LT(t.exact_collisions, t.configurations);
+  std::cout << what << ": " << t.configurations << " configurations, " << t.exact_collisions
+            << " colliding (exact), fast/exact disagreements " << t.disagreements
+            << ", conservative tiers undecided on " << t.tier_undecided << " free ones\n";
+}
+
+TEST(FastVersusExact, BaxterInFiveMotionBenchMakerScenesNeverCallsACollisionFree) {
+  const std::vector<std::pair<std::string, int>> scenes = {{test::kMbmEasy, 1},   {test::kMbmEasy, 77},
+                                                           {test::kMbmEasy, 301}, {test::kMbmMedium, 5},
+                                                           {test::kMbmMedium, 420}};
+  long total = 0;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const Problem p = test::baxter_problem(scenes[i].first, scenes[i].second);
+    const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+    const Tally t = sweep(world, 14000, 400, 100 + i);
+    expect_conservative_and_agreeing(t, p.scene.source);
+    total += t.configurations;
+  }
+  EXPECT_GE(total, 80000);
+}
+
+TEST(FastVersusExact, HumanInClutterNeverCallsACollisionFree) {
+  long total = 0;
+  for (uint64_t seed : {1, 2}) {
+    const test::HumanInClutter h(seed);
+    const Tally t = sweep(*h.world, 9000, 300, 200 + seed);
+    expect_conservative_and_agreeing(t, "human-gazebo in clutter, seed " + std::to_string(seed));
+    total += t.configurations;
+  }
+  EXPECT_GE(total, 20000);
+}
+
+}  // namespace
+}  // namespace anthroplan
