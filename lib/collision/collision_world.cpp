@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <queue>
 
 #include "geometry/exact_geometry.h"
 
@@ -275,30 +276,61 @@ bool CollisionWorld::maybe_in_collision(const FigureState& state, const Collisio
 
 // --- clearance --------------------------------------------------------------------------------------------
 
-DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link) const {
+DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link, double tolerance_m,
+                                             int budget) const {
   const LinkGeometry& g = links_[link];
   if (g.empty() || env_->pieces().empty()) return {kInf, kInf};
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  const Pose X_BW = X_WB.inverse();
-  double lower = kInf, upper = kInf;
   // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
-  // The obstacle point nearest a centre is a point of the environment: dist(link) <= its distance to the link.
-  for (const Sphere& s : g.spheres_B) {
-    Vec3 y_W;
-    const double d = env_->signed_distance(X_WB * s.center, kInf, &y_W);
-    lower = std::min(lower, d - s.radius);
-    if (std::isfinite(d)) {
-      const Vec3 y_B = X_BW * y_W;
-      for (const auto& m : g.polyhedra_B) upper = std::min(upper, surface_distance(m, y_B));
+  double sphere_lower = kInf;
+  for (const Sphere& s : g.spheres_B) sphere_lower = std::min(sphere_lower, env_->signed_distance(X_WB * s.center) - s.radius);
+  if (sphere_lower <= 0.0) {
+    if (link_env_exact(state, link, nullptr)) return {sphere_lower - kClearanceSlack_m, 0.0};
+    sphere_lower = 0.0;
+  }
+  // The link is free, so its distance to the environment is the least distance of its surface.
+  struct Node {
+    Vec3 v[3];
+    double lower;
+    bool operator>(const Node& o) const { return lower > o.lower; }
+  };
+  std::priority_queue<Node, std::vector<Node>, std::greater<Node>> open;
+  double upper = kInf;
+  int evaluations = 0;
+  std::vector<EnvironmentGeometry::PieceHit> hits;
+  auto evaluate = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 centroid = (a + b + c) / 3.0;
+    const double rho = std::max({(a - centroid).norm(), (b - centroid).norm(), (c - centroid).norm()});
+    // Pieces beyond `reach` of the centroid cannot come closer than upper over this triangle.
+    const double reach = std::isfinite(upper) ? upper + rho : kInf;
+    env_->nearby_pieces(centroid, reach, hits);
+    ++evaluations;
+    double lower = std::isfinite(reach) ? reach - rho : kInf;
+    for (const auto& h : hits) {
+      const double d = h.inside ? -h.distance_m : h.distance_m;
+      upper = std::min(upper, std::max(0.0, d));
+      double lb = d - rho;
+      if (!h.inside && h.distance_m > 0 && env_->pieces()[h.piece].convex) {
+        const Vec3 grad = (centroid - h.closest_W) / h.distance_m;  // the convex distance's gradient
+        lb = d + std::min({grad.dot(a - centroid), grad.dot(b - centroid), grad.dot(c - centroid)});
+      }
+      lower = std::min(lower, lb);
     }
-  }
-  // Points of the link bound the distance from above too.
+    open.push(Node{{a, b, c}, lower});
+  };
   for (const auto& m : g.polyhedra_B)
-    for (const Vec3& v : m.vertices) upper = std::min(upper, std::max(0.0, env_->signed_distance(X_WB * v, upper)));
-  if (lower <= 0.0) {
-    if (link_env_exact(state, link, nullptr)) upper = 0.0;
-    else lower = 0.0;
+    for (const auto& t : m.triangles) evaluate(X_WB * m.vertices[t[0]], X_WB * m.vertices[t[1]], X_WB * m.vertices[t[2]]);
+  while (!open.empty() && evaluations + 4 <= budget && open.top().lower < upper - tolerance_m) {
+    const Node n = open.top();
+    open.pop();
+    const Vec3 ab = 0.5 * (n.v[0] + n.v[1]), bc = 0.5 * (n.v[1] + n.v[2]), ca = 0.5 * (n.v[2] + n.v[0]);
+    evaluate(n.v[0], ab, ca);
+    evaluate(ab, n.v[1], bc);
+    evaluate(ca, bc, n.v[2]);
+    evaluate(ab, bc, ca);
   }
+  const double surface_lower = open.empty() ? upper : std::min(upper, open.top().lower);
+  const double lower = std::max(sphere_lower, surface_lower);
   return {lower - kClearanceSlack_m, upper + kClearanceSlack_m};
 }
 

@@ -81,10 +81,14 @@ class CollisionWorld {
   /// "could not prove free" (for measuring the tiers; planners use in_collision).
   bool maybe_in_collision(const FigureState& state, const CollisionQuery& query) const;
 
-  /// Distance between link `link` and the environment, as an interval holding the exact value: lower from
-  /// the link's sphere cover and exact point distances, upper from points of the link and of the obstacles
-  /// nearest to it. Its width is the error bound of this answer. Collision gives upper 0 and lower <= 0.
-  DistanceBound link_clearance(const FigureState& state, int link) const;
+  /// Distance between link `link` and the environment, as an interval holding the exact value. Branch and
+  /// bound over the link's surface triangles: a triangle's lower bound is the distance from its centroid to
+  /// each nearby convex obstacle piece plus the least change of that (convex) distance over the triangle's
+  /// vertices (centroid distance minus circumradius for non-convex pieces); its centroid gives an upper
+  /// bound. Triangles are split until the interval is narrower than `tolerance_m` or `budget` point queries
+  /// are spent; the width returned is the error bound of this answer. Collision: upper 0 and lower <= 0.
+  DistanceBound link_clearance(const FigureState& state, int link, double tolerance_m = 5e-4,
+                               int budget = 4000) const;
   /// The smallest link_clearance over the query's environment links (lower and upper separately).
   DistanceBound clearance(const FigureState& state, const CollisionQuery& query) const;
   /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.

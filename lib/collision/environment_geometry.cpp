@@ -65,6 +65,33 @@ bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+struct PerPieceState {
+  const std::vector<ObstaclePiece>* pieces;
+  const std::vector<int>* geometry_piece;
+  Vec3 p;
+  std::vector<EnvironmentGeometry::PieceHit>* hits;
+};
+
+bool per_piece_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<PerPieceState*>(args->userPtr);
+  const int index = (*s->geometry_piece)[args->geomID];
+  const ObstaclePiece& piece = (*s->pieces)[index];
+  const auto& t = piece.mesh_W.triangles[args->primID];
+  const Vec3 c = closest_point_on_triangle(s->p, piece.mesh_W.vertices[t[0]], piece.mesh_W.vertices[t[1]],
+                                           piece.mesh_W.vertices[t[2]]);
+  const double d = (c - s->p).norm();
+  for (auto& h : *s->hits)
+    if (h.piece == index) {
+      if (d < h.distance_m) {
+        h.distance_m = d;
+        h.closest_W = c;
+      }
+      return false;
+    }
+  s->hits->push_back({index, d, c, false});
+  return false;  // the radius stays: every piece within it is wanted
+}
+
 }  // namespace
 
 struct EnvironmentGeometry::Embree {
@@ -154,6 +181,36 @@ double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* c
   if (closest_W) *closest_W = s.closest;
   const double d = std::sqrt(s.best_sq);
   return in ? -d : d;
+}
+
+void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const {
+  hits.clear();
+  if (pieces_.empty()) return;
+  PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
+  RTCPointQuery q;
+  q.x = static_cast<float>(p.x());
+  q.y = static_cast<float>(p.y());
+  q.z = static_cast<float>(p.z());
+  q.time = 0.f;
+  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(embree_->scene, &q, &context, per_piece_callback, &s);
+  // Keep only pieces truly within max_m; decide inside-ness for those.
+  size_t kept = 0;
+  for (auto& h : hits) {
+    if (h.distance_m > max_m) continue;
+    const ObstaclePiece& piece = pieces_[h.piece];
+    if (piece.convex) {
+      h.inside = true;
+      for (const auto& pl : piece.planes)
+        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { h.inside = false; break; }
+    } else {
+      h.inside = piece.exact->closed() && piece.exact->contains(p);
+    }
+    hits[kept++] = h;
+  }
+  hits.resize(kept);
 }
 
 void EnvironmentGeometry::build_field() const {

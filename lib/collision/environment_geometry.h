@@ -50,6 +50,16 @@ class EnvironmentGeometry {
   /// O(log n) through Embree's BVH.
   double signed_distance(const Vec3& p, double max_m = 1e300, Vec3* closest_W = nullptr) const;
 
+  /// Per obstacle piece within max_m of p: its index, the distance from p to the piece's surface, the nearest
+  /// point, and whether p is inside the piece. Unordered. O(log n + hits).
+  struct PieceHit {
+    int piece;
+    double distance_m;
+    Vec3 closest_W;
+    bool inside;
+  };
+  void nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const;
+
   /// A lower bound of signed_distance(p), O(1) from the distance field (built on first call): the value at
   /// the nearest node minus the distance to that node (the signed distance is 1-Lipschitz). Beyond the
   /// grid, the distance to the obstacles' bounding box.

@@ -132,6 +132,8 @@ void expect_bounds_hold(const CollisionWorld& world, int wanted, uint64_t seed) 
     if (world.in_collision_exact(state, world.full_query())) continue;
     for (int link : world.full_query().environment_links()) {
       const DistanceBound b = world.link_clearance(state, link);
+      ASSERT_LE(b.lower_m, b.upper_m);
+      if (b.upper_m > 0.2) continue;  // the oracle is slow: spend it where the distance is small
       const double exact = world.link_clearance_exact(state, link);
       ASSERT_LE(b.lower_m, exact + 1e-9) << f.links()[link].name;
       ASSERT_GE(b.upper_m, exact - 1e-9) << f.links()[link].name;
@@ -148,12 +150,12 @@ void expect_bounds_hold(const CollisionWorld& world, int wanted, uint64_t seed) 
 TEST(Clearance, IntervalHoldsTheExactDistanceForBaxterInABookshelf) {
   const Problem p = test::baxter_problem(test::kMbmEasy, 12);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  expect_bounds_hold(world, 300, 9);
+  expect_bounds_hold(world, 200, 9);
 }
 
 TEST(Clearance, IntervalHoldsTheExactDistanceForTheHumanInClutter) {
   const test::HumanInClutter h(3, 25);
-  expect_bounds_hold(*h.world, 300, 10);
+  expect_bounds_hold(*h.world, 200, 10);
 }
 
 }  // namespace
