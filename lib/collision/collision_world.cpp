@@ -147,7 +147,7 @@ const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return
 bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  const Vec3 c = X_WB * g.bound_B.center;
+  const Vec3 c = transform_point(X_WB, g.bound_B.center);
   std::vector<TriangleMesh> posed;
   int last_obstacle = -1;
   bool hit = false;
@@ -172,7 +172,7 @@ bool CollisionWorld::link_pair_exact(const FigureState& state, int a, int b) con
   const LinkGeometry &ga = links_[a], &gb = links_[b];
   const Pose& X_WA = state.X_WB[figure_.links()[a].body];
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-  if ((X_WA * ga.bound_B.center - X_WBb * gb.bound_B.center).norm() > ga.bound_B.radius + gb.bound_B.radius)
+  if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).norm() > ga.bound_B.radius + gb.bound_B.radius)
     return false;
   const auto pa = ga.posed(X_WA);
   const auto pb = gb.posed(X_WBb);
@@ -209,9 +209,9 @@ bool CollisionWorld::in_collision_exact(const FigureState& state, const Collisio
 bool CollisionWorld::link_env_conservative(const FigureState& state, int link) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  if (env_->distance_lower_bound(X_WB * g.bound_B.center) > g.bound_B.radius) return true;
+  if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) > g.bound_B.radius) return true;
   for (const Sphere& s : g.spheres_B) {
-    const Vec3 c = X_WB * s.center;
+    const Vec3 c = transform_point(X_WB, s.center);
     if (env_->distance_lower_bound(c) > s.radius) continue;
     if (env_->signed_distance(c, s.radius) > s.radius) continue;
     return false;
@@ -223,16 +223,16 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   const LinkGeometry &ga = links_[a], &gb = links_[b];
   const Pose& X_WA = state.X_WB[figure_.links()[a].body];
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-  if ((X_WA * ga.bound_B.center - X_WBb * gb.bound_B.center).norm() > ga.bound_B.radius + gb.bound_B.radius)
+  if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).norm() > ga.bound_B.radius + gb.bound_B.radius)
     return true;
   // The smaller link's spheres against the larger link's own distance field, in the larger link's body frame.
   const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
   const int large = a_small ? b : a;
   const LinkGeometry& small_g = a_small ? ga : gb;
-  const Pose X_LS = (a_small ? X_WBb : X_WA).inverse() * (a_small ? X_WA : X_WBb);
+  const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
   const EnvironmentGeometry& field = link_field(large);
   for (const Sphere& s : small_g.spheres_B) {
-    const Vec3 c = X_LS * s.center;
+    const Vec3 c = transform_point(X_LS, s.center);
     if (field.distance_lower_bound(c) > s.radius) continue;
     if (field.signed_distance(c, s.radius) > s.radius) continue;
     return false;
@@ -244,7 +244,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
   checks_.fetch_add(1, std::memory_order_relaxed);
   for (const auto& bc : query.env_bodies_) {
     const Sphere& bb = body_bound_[bc.body];
-    if (env_->distance_lower_bound(state.X_WB[bc.body] * bb.center) > bb.radius) continue;
+    if (env_->distance_lower_bound(transform_point(state.X_WB[bc.body], bb.center)) > bb.radius) continue;
     for (int l : bc.links) {
       if (link_env_conservative(state, l)) continue;
       if (!fallback) return true;
@@ -254,7 +254,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
   }
   for (const auto& bp : query.body_pairs_) {
     const Sphere &sa = body_bound_[bp.body_a], &sb = body_bound_[bp.body_b];
-    if ((state.X_WB[bp.body_a] * sa.center - state.X_WB[bp.body_b] * sb.center).norm() > sa.radius + sb.radius)
+    if ((transform_point(state.X_WB[bp.body_a], sa.center) - transform_point(state.X_WB[bp.body_b], sb.center)).norm() > sa.radius + sb.radius)
       continue;
     for (auto [a, b] : bp.links) {
       if (link_pair_conservative(state, a, b)) continue;
@@ -283,7 +283,7 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
   double sphere_lower = kInf;
-  for (const Sphere& s : g.spheres_B) sphere_lower = std::min(sphere_lower, env_->signed_distance(X_WB * s.center) - s.radius);
+  for (const Sphere& s : g.spheres_B) sphere_lower = std::min(sphere_lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
   if (sphere_lower <= 0.0) {
     if (link_env_exact(state, link, nullptr)) return {sphere_lower - kClearanceSlack_m, 0.0};
     sphere_lower = 0.0;

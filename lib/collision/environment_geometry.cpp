@@ -263,8 +263,8 @@ double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
   const Field& f = *field_;
   if (f.value.empty()) return 1e300;
   const Vec3 u = (p - f.origin) / f.h;
-  const int x = static_cast<int>(std::lround(u.x())), y = static_cast<int>(std::lround(u.y())),
-            z = static_cast<int>(std::lround(u.z()));
+  const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
+            z = static_cast<int>(std::floor(u.z() + 0.5));
   if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return box_distance(bounds_, p);
   const Vec3 node = f.origin + f.h * Vec3(x, y, z);
   return f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x] - (p - node).norm();

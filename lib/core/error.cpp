@@ -1,12 +1,16 @@
 #include "core/error.h"
 
+#include <sstream>
+
 namespace anthroplan {
 
 namespace {
 std::string compose(const std::string& file, int line, const std::string& what) {
-  std::string s = file.empty() ? std::string("<input>") : file;
-  if (line > 0) s += ":" + std::to_string(line);
-  return s + ": " + what;
+  std::ostringstream s;
+  s << (file.empty() ? std::string("<input>") : file);
+  if (line > 0) s << ":" << line;
+  s << ": " << what;
+  return s.str();
 }
 }  // namespace
 

@@ -22,6 +22,18 @@ inline Pose pose_from_xyz_rpy(const Vec3& xyz, const Vec3& rpy) {
   return X;
 }
 
+/// X_AB * p_B, written out so that it inlines (Eigen's Transform * vector does not, in hot loops).
+inline Vec3 transform_point(const Pose& X_AB, const Vec3& p_B) { return X_AB.linear() * p_B + X_AB.translation(); }
+
+/// X_AB = X_WA^-1 * X_WB for rigid transforms, written out (transpose, no general inverse).
+inline Pose relative_pose(const Pose& X_WA, const Pose& X_WB) {
+  Pose X_AB;
+  X_AB.linear().noalias() = X_WA.linear().transpose() * X_WB.linear();
+  X_AB.translation().noalias() = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
+  X_AB.makeAffine();
+  return X_AB;
+}
+
 /// Axis-aligned box; empty when lo > hi on any axis.
 struct Aabb {
   Vec3 lo = Vec3::Constant(1e300);
