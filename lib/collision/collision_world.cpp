@@ -25,6 +25,7 @@ struct CollisionWorld::LinkGeometry {
   std::vector<char> closed;
   std::vector<Sphere> spheres_B;          // cover of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
+  std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
   bool empty() const { return polyhedra_B.empty(); }
   std::vector<TriangleMesh> posed(const Pose& X_WB) const {
     std::vector<TriangleMesh> out;
@@ -46,6 +47,7 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
   const auto& links = figure.links();
   links_.resize(links.size());
   link_fields_ = std::make_unique<LinkField[]>(links.size());
+  body_fields_ = std::make_unique<LinkField[]>(figure.bodies().size());
   std::vector<std::vector<Vec3>> body_points(figure.bodies().size());
   for (size_t l = 0; l < links.size(); ++l) {
     LinkGeometry& g = links_[l];
@@ -64,6 +66,15 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     }
     if (points.empty()) continue;
     g.bound_B = bounding_sphere(points);
+    for (const auto& m : g.polyhedra_B) {
+      const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
+      for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
+      if (convex_hull(m.vertices).vertices.size() == m.vertices.size()) {  // convex: its centroid is inside
+        Vec3 c = Vec3::Zero();
+        for (const Vec3& v : m.vertices) c += v;
+        g.probes_B.push_back(c / static_cast<double>(m.vertices.size()));
+      }
+    }
     auto& bp = body_points[links[l].body];
     bp.insert(bp.end(), points.begin(), points.end());
   }
@@ -72,9 +83,11 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     if (!body_points[b].empty()) body_bound_[b] = bounding_sphere(body_points[b]);
 
   link_obstacle_allowed_.assign(links.size(), std::vector<char>(environment_.obstacles.size(), 0));
+  link_has_allowed_obstacle_.assign(links.size(), 0);
   for (size_t l = 0; l < links.size(); ++l)
     for (size_t o = 0; o < environment_.obstacles.size(); ++o)
-      link_obstacle_allowed_[l][o] = allowed_.allowed(links[l].name, environment_.obstacles[o].id);
+      if ((link_obstacle_allowed_[l][o] = allowed_.allowed(links[l].name, environment_.obstacles[o].id)))
+        link_has_allowed_obstacle_[l] = 1;
 
   std::vector<int> env_links;
   std::vector<std::pair<int, int>> pairs;
@@ -100,36 +113,62 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   for (int l : q.env_links_)
     if (!links_[l].empty()) by_body[figure_.links()[l].body].push_back(l);
   for (auto& [body, ls] : by_body) q.env_bodies_.push_back({body, std::move(ls)});
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> by_pair;
+  // Group by body pair; the body with the smaller bound moves against the other body's field.
+  std::map<std::pair<int, int>, std::map<int, std::vector<int>>> by_pair;
   for (auto [a, b] : q.self_pairs_) {
     if (links_[a].empty() || links_[b].empty()) continue;
     int ba = figure_.links()[a].body, bb = figure_.links()[b].body;
-    if (ba > bb) {
+    if (body_bound_[ba].radius > body_bound_[bb].radius || (body_bound_[ba].radius == body_bound_[bb].radius && ba > bb)) {
       std::swap(a, b);
       std::swap(ba, bb);
     }
-    by_pair[{ba, bb}].emplace_back(a, b);
+    by_pair[{ba, bb}][a].push_back(b);
   }
-  for (auto& [bodies, ls] : by_pair) q.body_pairs_.push_back({bodies.first, bodies.second, std::move(ls)});
+  for (auto& [bodies, groups] : by_pair) {
+    CollisionQuery::BodyPair bp{bodies.first, bodies.second, {}};
+    for (auto& [link, others] : groups) bp.groups.push_back({link, std::move(others)});
+    q.body_pairs_.push_back(std::move(bp));
+  }
   return q;
 }
 
+namespace {
+
+/// A distance field of polyhedra given in one body frame: 1 cm nodes, 10 cm margin and cap.
+std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, const std::vector<const TriangleMesh*>& polyhedra) {
+  Environment own;
+  own.obstacles.push_back({name, {}});
+  for (const TriangleMesh* m : polyhedra)
+    own.obstacles[0].shapes.push_back({Shape::from_mesh(std::make_shared<const TriangleMesh>(*m), name), Pose::Identity()});
+  DistanceFieldSettings settings;
+  settings.resolution_m = 0.01;
+  settings.margin_m = 0.1;
+  settings.cap_m = 0.1;
+  settings.max_nodes = 1'000'000;
+  settings.threads = 1;
+  return std::make_unique<EnvironmentGeometry>(own, settings);
+}
+
+}  // namespace
+
 const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
   LinkField& f = link_fields_[link];
+  // The very polyhedra the exact test uses (hulls included), already in the body frame.
   std::call_once(f.once, [&] {
-    const Link& L = figure_.links()[link];
-    Environment own;
-    own.obstacles.push_back({L.name, {}});
-    // The very polyhedra the exact test uses (hulls included), already in the body frame.
-    for (const TriangleMesh& m : links_[link].polyhedra_B)
-      own.obstacles[0].shapes.push_back({Shape::from_mesh(std::make_shared<const TriangleMesh>(m), L.name), Pose::Identity()});
-    DistanceFieldSettings settings;
-    settings.resolution_m = 0.01;
-    settings.margin_m = 0.1;
-    settings.cap_m = 0.1;
-    settings.max_nodes = 1'000'000;
-    settings.threads = 1;
-    f.geometry = std::make_unique<EnvironmentGeometry>(own, settings);
+    std::vector<const TriangleMesh*> polys;
+    for (const TriangleMesh& m : links_[link].polyhedra_B) polys.push_back(&m);
+    f.geometry = own_field(figure_.links()[link].name, polys);
+  });
+  return *f.geometry;
+}
+
+const EnvironmentGeometry& CollisionWorld::body_field(int body) const {
+  LinkField& f = body_fields_[body];
+  std::call_once(f.once, [&] {
+    std::vector<const TriangleMesh*> polys;
+    for (int l : figure_.bodies()[body].links)
+      for (const TriangleMesh& m : links_[l].polyhedra_B) polys.push_back(&m);
+    f.geometry = own_field("body " + std::to_string(body), polys);
   });
   return *f.geometry;
 }
@@ -138,6 +177,7 @@ void CollisionWorld::prepare() const {
   env_->field_resolution();
   for (size_t l = 0; l < links_.size(); ++l)
     if (!links_[l].empty()) link_field(static_cast<int>(l)).field_resolution();
+  for (const auto& bp : full_.body_pairs_) body_field(bp.other).field_resolution();
 }
 
 const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].spheres_B; }
@@ -240,6 +280,22 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   return true;
 }
 
+bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {
+  if (link_has_allowed_obstacle_[link]) return false;  // the field holds every obstacle
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  for (const Vec3& p : links_[link].probes_B)
+    if (env_->distance_upper_bound(transform_point(X_WB, p)) < 0) return true;
+  return false;
+}
+
+bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) const {
+  const Pose X_BA = relative_pose(state.X_WB[figure_.links()[b].body], state.X_WB[figure_.links()[a].body]);
+  const EnvironmentGeometry& field = link_field(b);
+  for (const Vec3& p : links_[a].probes_B)
+    if (field.distance_upper_bound(transform_point(X_BA, p)) < 0) return true;
+  return false;
+}
+
 bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
   for (const auto& bc : query.env_bodies_) {
@@ -247,20 +303,29 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     if (env_->distance_lower_bound(transform_point(state.X_WB[bc.body], bb.center)) > bb.radius) continue;
     for (int l : bc.links) {
       if (link_env_conservative(state, l)) continue;
-      if (!fallback) return true;
+      if (!fallback || link_env_certain(state, l)) return true;
       fallbacks_.fetch_add(1, std::memory_order_relaxed);
       if (link_env_exact(state, l, nullptr)) return true;
     }
   }
   for (const auto& bp : query.body_pairs_) {
-    const Sphere &sa = body_bound_[bp.body_a], &sb = body_bound_[bp.body_b];
-    if ((transform_point(state.X_WB[bp.body_a], sa.center) - transform_point(state.X_WB[bp.body_b], sb.center)).norm() > sa.radius + sb.radius)
+    const Sphere &sm = body_bound_[bp.moving], &so = body_bound_[bp.other];
+    const Pose& X_WM = state.X_WB[bp.moving];
+    const Pose& X_WO = state.X_WB[bp.other];
+    if ((transform_point(X_WM, sm.center) - transform_point(X_WO, so.center)).squaredNorm() >
+        (sm.radius + so.radius) * (sm.radius + so.radius))
       continue;
-    for (auto [a, b] : bp.links) {
-      if (link_pair_conservative(state, a, b)) continue;
-      if (!fallback) return true;
-      fallbacks_.fetch_add(1, std::memory_order_relaxed);
-      if (link_pair_exact(state, a, b)) return true;
+    const Pose X_OM = relative_pose(X_WO, X_WM);
+    const EnvironmentGeometry& other_field = body_field(bp.other);
+    for (const auto& group : bp.groups) {
+      const Sphere& lb = links_[group.link].bound_B;
+      if (other_field.distance_lower_bound(transform_point(X_OM, lb.center)) > lb.radius) continue;
+      for (int b : group.others) {
+        if (link_pair_conservative(state, group.link, b)) continue;
+        if (!fallback || link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link)) return true;
+        fallbacks_.fetch_add(1, std::memory_order_relaxed);
+        if (link_pair_exact(state, group.link, b)) return true;
+      }
     }
   }
   return false;

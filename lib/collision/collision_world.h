@@ -36,7 +36,10 @@ class CollisionQuery {
   std::vector<int> env_links_;
   std::vector<std::pair<int, int>> self_pairs_;
   struct BodyCheck { int body; std::vector<int> links; };        // links of one body checked against the world
-  struct BodyPair { int body_a, body_b; std::vector<std::pair<int, int>> links; };
+  /// Link pairs between two bodies, grouped by the link of the `moving` body (the one with the smaller
+  /// bound), so that one look-up in the `other` body's own distance field can clear a whole group.
+  struct LinkGroup { int link; std::vector<int> others; };
+  struct BodyPair { int moving, other; std::vector<LinkGroup> groups; };
   std::vector<BodyCheck> env_bodies_;
   std::vector<BodyPair> body_pairs_;
 };
@@ -114,11 +117,17 @@ class CollisionWorld {
   struct LinkField;
   /// The signed distance field of a link's own polyhedra, in its body frame (built on first use).
   const EnvironmentGeometry& link_field(int link) const;
+  /// The same for all links of a body.
+  const EnvironmentGeometry& body_field(int body) const;
   bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const;
   bool link_pair_exact(const FigureState& state, int a, int b) const;
   bool link_env_conservative(const FigureState& state, int link) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
+  /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
+  bool link_env_certain(const FigureState& state, int link) const;
+  /// True when a point of link a is certainly inside link b.
+  bool link_pair_certain(const FigureState& state, int a, int b) const;
 
   const Figure& figure_;
   Environment environment_;
@@ -126,6 +135,7 @@ class CollisionWorld {
   std::unique_ptr<EnvironmentGeometry> env_;
   std::vector<LinkGeometry> links_;          // per figure link (empty geometry for links without shapes)
   std::unique_ptr<LinkField[]> link_fields_; // per figure link
+  std::unique_ptr<LinkField[]> body_fields_; // per body
   std::vector<Sphere> body_bound_;           // per body, in the body frame, over its links' covers
   std::vector<std::vector<char>> link_obstacle_allowed_;  // per link, per obstacle
   std::vector<char> link_has_allowed_obstacle_;

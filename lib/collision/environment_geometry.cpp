@@ -258,6 +258,19 @@ double EnvironmentGeometry::field_resolution() const {
   return field_->h;
 }
 
+double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
+  build_field();
+  const Field& f = *field_;
+  if (f.value.empty()) return std::numeric_limits<double>::infinity();
+  const Vec3 u = (p - f.origin) / f.h;
+  const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
+            z = static_cast<int>(std::floor(u.z() + 0.5));
+  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return std::numeric_limits<double>::infinity();
+  const Vec3 node = f.origin + f.h * Vec3(x, y, z);
+  // Stored values are (clamped value - slack) rounded to float; clamping only raises a value.
+  return f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x] + 2 * kFieldSlack_m + (p - node).norm();
+}
+
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
   build_field();
   const Field& f = *field_;

@@ -65,6 +65,10 @@ class EnvironmentGeometry {
   /// grid, the distance to the obstacles' bounding box.
   double distance_lower_bound(const Vec3& p) const;
 
+  /// An upper bound of signed_distance(p) from the field: the nearest node's value plus the distance to it;
+  /// +infinity beyond the grid. A negative answer proves p inside an obstacle.
+  double distance_upper_bound(const Vec3& p) const;
+
   /// Node spacing of the field (builds it).
   double field_resolution() const;
 
