@@ -23,7 +23,7 @@ double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p
 struct CollisionWorld::LinkGeometry {
   std::vector<TriangleMesh> polyhedra_B;  // circumscribing polyhedra in the body frame
   std::vector<char> closed;
-  std::vector<Sphere> spheres_B;          // cover of the polyhedra
+  SphereCover cover_B;                    // of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
   bool empty() const { return polyhedra_B.empty(); }
@@ -61,7 +61,7 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
       const bool closed = poly_S.is_closed();
       g.polyhedra_B.push_back(poly_S.transformed(X_BS));
       g.closed.push_back(closed);
-      for (const Sphere& s : sphere_cover(ps.shape, poly_S, closed)) g.spheres_B.push_back({X_BS * s.center, s.radius});
+      g.cover_B.append(sphere_cover(ps.shape, poly_S, closed), X_BS);
       points.insert(points.end(), g.polyhedra_B.back().vertices.begin(), g.polyhedra_B.back().vertices.end());
     }
     if (points.empty()) continue;
@@ -180,7 +180,7 @@ void CollisionWorld::prepare() const {
   for (const auto& bp : full_.body_pairs_) body_field(bp.other).field_resolution();
 }
 
-const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].spheres_B; }
+const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].cover_B.spheres; }
 
 // --- exact ------------------------------------------------------------------------------------------------
 
@@ -250,11 +250,16 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) > g.bound_B.radius) return true;
-  for (const Sphere& s : g.spheres_B) {
+  auto clear = [&](const Sphere& s) {
     const Vec3 c = transform_point(X_WB, s.center);
-    if (env_->distance_lower_bound(c) > s.radius) continue;
-    if (env_->signed_distance(c, s.radius) > s.radius) continue;
-    return false;
+    return env_->distance_lower_bound(c) > s.radius || env_->signed_distance(c, s.radius) > s.radius;
+  };
+  const SphereCover& cover = g.cover_B;
+  for (size_t i = 0; i < cover.spheres.size(); ++i) {
+    if (clear(cover.spheres[i])) continue;
+    if (cover.children[i].empty()) return false;
+    for (const Sphere& child : cover.children[i])
+      if (!clear(child)) return false;
   }
   return true;
 }
@@ -271,11 +276,16 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   const LinkGeometry& small_g = a_small ? ga : gb;
   const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
   const EnvironmentGeometry& field = link_field(large);
-  for (const Sphere& s : small_g.spheres_B) {
+  auto clear = [&](const Sphere& s) {
     const Vec3 c = transform_point(X_LS, s.center);
-    if (field.distance_lower_bound(c) > s.radius) continue;
-    if (field.signed_distance(c, s.radius) > s.radius) continue;
-    return false;
+    return field.distance_lower_bound(c) > s.radius || field.signed_distance(c, s.radius) > s.radius;
+  };
+  const SphereCover& cover = small_g.cover_B;
+  for (size_t i = 0; i < cover.spheres.size(); ++i) {
+    if (clear(cover.spheres[i])) continue;
+    if (cover.children[i].empty()) return false;
+    for (const Sphere& child : cover.children[i])
+      if (!clear(child)) return false;
   }
   return true;
 }
@@ -348,7 +358,8 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
   double sphere_lower = kInf;
-  for (const Sphere& s : g.spheres_B) sphere_lower = std::min(sphere_lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
+  for (const Sphere& s : g.cover_B.spheres)
+    sphere_lower = std::min(sphere_lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
   if (sphere_lower <= 0.0) {
     if (link_env_exact(state, link, nullptr)) return {sphere_lower - kClearanceSlack_m, 0.0};
     sphere_lower = 0.0;

@@ -75,6 +75,17 @@ TEST(CheckCommand, BrokenInputsGiveAClearErrorAndExitTwoNeverACrash) {
   EXPECT_GE(broken, 40);
 }
 
+TEST(CheckCommand, EveryShippedProblemHasAValidStartAndGoal) {
+  int problems = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++problems;
+    const CommandRun r = run_anthroplan("check " + entry.path().string(), test::kData);
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.out << r.err;
+  }
+  EXPECT_GE(problems, 3);
+}
+
 TEST(CheckCommand, BadCommandLinesExitTwo) {
   EXPECT_EQ(run_anthroplan("", test::kTestData).exit_code, 2);
   EXPECT_EQ(run_anthroplan("frobnicate", test::kTestData).exit_code, 2);

@@ -78,6 +78,14 @@ TEST(FastVersusExact, BaxterInFiveMotionBenchMakerScenesNeverCallsACollisionFree
   EXPECT_GE(total, 80000);
 }
 
+TEST(FastVersusExact, OurHumanInTheClutteredRoomNeverCallsACollisionFree) {
+  const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const Tally t = sweep(world, 20000, 500, 300);
+  expect_conservative_and_agreeing(t, "human.urdf in cluttered_room");
+  EXPECT_GE(t.configurations, 20000);
+}
+
 TEST(FastVersusExact, HumanInClutterNeverCallsACollisionFree) {
   long total = 0;
   for (uint64_t seed : {1, 2}) {

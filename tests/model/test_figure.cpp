@@ -45,6 +45,18 @@ TEST(LoadFigure, HumanGazeboHasFortyEightRevoluteJoints) {
   EXPECT_EQ(f.links_with_geometry(), 23);
 }
 
+TEST(LoadFigure, OurHumanAndBombRobot) {
+  const Figure human = load(test::kData + "/figures/human.urdf", test::kData + "/figures/human.srdf");
+  EXPECT_EQ(human.dof_count(), 31);  // waist 3, two 7-DOF arms, neck 2, two 6-DOF legs
+  EXPECT_EQ(human.links().front().name, "pelvis");
+  EXPECT_EQ(human.dof_names().front(), "waist_flex");
+  EXPECT_GT(human.srdf_disabled_count(), 0);
+  const Figure bomb = load(test::kData + "/figures/bomb_robot.urdf", test::kData + "/figures/bomb_robot.srdf");
+  EXPECT_EQ(bomb.dof_count(), 19);  // waist 3, two 7-DOF arms, head 2
+  EXPECT_EQ(bomb.links().front().name, "transport");
+  EXPECT_GE(bomb.find_dof("head_tilt"), 0);
+}
+
 TEST(LoadFigure, JointKindsMimicAndContinuousLimits) {
   TempDir dir;
   const Figure f = load(dir.file("tiny.urdf", test::kTinyArmUrdf));
