@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   anthroplan: "bomb_robot" - the bomb-disposal robot of Ching & Badler, "Fast Motion Planning for
-  Anthropometric Figures with Many Degrees of Freedom" (Figure 1(b) / Figure 2: tracked transport unit,
+  Anthropometric Figures with Many Degrees of Freedom" (the paper's Figures 1 and 2: tracked transport unit,
   3-DOF waist, torso, two 7-DOF arms with grippers, 2-DOF head with a camera). 19 revolute joints.
 
   SOURCE OF DIMENSIONS: the paper gives the structure (its figures) but no dimensions. The sizes here

@@ -18,6 +18,18 @@ constexpr double kClearanceSlack_m = 1e-7;
 
 double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0).norm(); }
 
+/// True when `clear` clears every sphere of the cover, or else every child of each sphere it cannot clear.
+template <class Clear>
+bool cover_clear(const SphereCover& cover, Clear clear) {
+  for (size_t i = 0; i < cover.spheres.size(); ++i) {
+    if (clear(cover.spheres[i])) continue;
+    if (cover.children[i].empty()) return false;
+    for (const Sphere& child : cover.children[i])
+      if (!clear(child)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct CollisionWorld::LinkGeometry {
@@ -208,12 +220,18 @@ bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vec
   return hit;
 }
 
+bool CollisionWorld::bounds_apart(const FigureState& state, int a, int b) const {
+  const Sphere &sa = links_[a].bound_B, &sb = links_[b].bound_B;
+  const Vec3 d = transform_point(state.X_WB[figure_.links()[a].body], sa.center) -
+                 transform_point(state.X_WB[figure_.links()[b].body], sb.center);
+  return d.squaredNorm() > (sa.radius + sb.radius) * (sa.radius + sb.radius);
+}
+
 bool CollisionWorld::link_pair_exact(const FigureState& state, int a, int b) const {
   const LinkGeometry &ga = links_[a], &gb = links_[b];
   const Pose& X_WA = state.X_WB[figure_.links()[a].body];
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-  if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).norm() > ga.bound_B.radius + gb.bound_B.radius)
-    return false;
+  if (bounds_apart(state, a, b)) return false;
   const auto pa = ga.posed(X_WA);
   const auto pb = gb.posed(X_WBb);
   for (size_t i = 0; i < pa.size(); ++i)
@@ -250,44 +268,27 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) > g.bound_B.radius) return true;
-  auto clear = [&](const Sphere& s) {
+  return cover_clear(g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_WB, s.center);
     return env_->distance_lower_bound(c) > s.radius || env_->signed_distance(c, s.radius) > s.radius;
-  };
-  const SphereCover& cover = g.cover_B;
-  for (size_t i = 0; i < cover.spheres.size(); ++i) {
-    if (clear(cover.spheres[i])) continue;
-    if (cover.children[i].empty()) return false;
-    for (const Sphere& child : cover.children[i])
-      if (!clear(child)) return false;
-  }
-  return true;
+  });
 }
 
 bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int b) const {
   const LinkGeometry &ga = links_[a], &gb = links_[b];
   const Pose& X_WA = state.X_WB[figure_.links()[a].body];
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-  if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).norm() > ga.bound_B.radius + gb.bound_B.radius)
-    return true;
+  if (bounds_apart(state, a, b)) return true;
   // The smaller link's spheres against the larger link's own distance field, in the larger link's body frame.
   const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
   const int large = a_small ? b : a;
   const LinkGeometry& small_g = a_small ? ga : gb;
   const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
   const EnvironmentGeometry& field = link_field(large);
-  auto clear = [&](const Sphere& s) {
+  return cover_clear(small_g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_LS, s.center);
     return field.distance_lower_bound(c) > s.radius || field.signed_distance(c, s.radius) > s.radius;
-  };
-  const SphereCover& cover = small_g.cover_B;
-  for (size_t i = 0; i < cover.spheres.size(); ++i) {
-    if (clear(cover.spheres[i])) continue;
-    if (cover.children[i].empty()) return false;
-    for (const Sphere& child : cover.children[i])
-      if (!clear(child)) return false;
-  }
-  return true;
+  });
 }
 
 bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {

@@ -121,6 +121,8 @@ class CollisionWorld {
   const EnvironmentGeometry& body_field(int body) const;
   bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const;
   bool link_pair_exact(const FigureState& state, int a, int b) const;
+  /// The two links' bounding spheres are apart.
+  bool bounds_apart(const FigureState& state, int a, int b) const;
   bool link_env_conservative(const FigureState& state, int link) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;

@@ -92,6 +92,19 @@ bool per_piece_callback(RTCPointQueryFunctionArguments* args) {
   return false;  // the radius stays: every piece within it is wanted
 }
 
+/// Runs an Embree closest-point query around p, reaching max_m (plus the float slack).
+void point_query(RTCScene scene, const Vec3& p, double max_m, RTCPointQueryFunction callback, void* user) {
+  RTCPointQuery q;
+  q.x = static_cast<float>(p.x());
+  q.y = static_cast<float>(p.y());
+  q.z = static_cast<float>(p.z());
+  q.time = 0.f;
+  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene, &q, &context, callback, user);
+}
+
 }  // namespace
 
 struct EnvironmentGeometry::Embree {
@@ -168,15 +181,7 @@ double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* c
   const bool in = inside(p);
   if (pieces_.empty()) return std::numeric_limits<double>::infinity();
   QueryState s{&pieces_, &embree_->geometry_piece, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
-  RTCPointQuery q;
-  q.x = static_cast<float>(p.x());
-  q.y = static_cast<float>(p.y());
-  q.z = static_cast<float>(p.z());
-  q.time = 0.f;
-  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(embree_->scene, &q, &context, closest_point_callback, &s);
+  point_query(embree_->scene, p, max_m, closest_point_callback, &s);
   if (!std::isfinite(s.best_sq)) return in ? -max_m : std::numeric_limits<double>::infinity();
   if (closest_W) *closest_W = s.closest;
   const double d = std::sqrt(s.best_sq);
@@ -187,15 +192,7 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
   hits.clear();
   if (pieces_.empty()) return;
   PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
-  RTCPointQuery q;
-  q.x = static_cast<float>(p.x());
-  q.y = static_cast<float>(p.y());
-  q.z = static_cast<float>(p.z());
-  q.time = 0.f;
-  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(embree_->scene, &q, &context, per_piece_callback, &s);
+  point_query(embree_->scene, p, max_m, per_piece_callback, &s);
   // Keep only pieces truly within max_m; decide inside-ness for those.
   size_t kept = 0;
   for (auto& h : hits) {
@@ -258,29 +255,31 @@ double EnvironmentGeometry::field_resolution() const {
   return field_->h;
 }
 
-double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
+const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const {
   build_field();
   const Field& f = *field_;
-  if (f.value.empty()) return std::numeric_limits<double>::infinity();
+  if (f.value.empty()) return nullptr;
   const Vec3 u = (p - f.origin) / f.h;
   const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
             z = static_cast<int>(std::floor(u.z() + 0.5));
-  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return std::numeric_limits<double>::infinity();
-  const Vec3 node = f.origin + f.h * Vec3(x, y, z);
+  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return nullptr;
+  node = f.origin + f.h * Vec3(x, y, z);
+  return &f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x];
+}
+
+double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
+  Vec3 node;
+  const float* v = nearest_node(p, node);
+  if (!v) return std::numeric_limits<double>::infinity();
   // Stored values are (clamped value - slack) rounded to float; clamping only raises a value.
-  return f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x] + 2 * kFieldSlack_m + (p - node).norm();
+  return *v + 2 * kFieldSlack_m + (p - node).norm();
 }
 
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
-  build_field();
-  const Field& f = *field_;
-  if (f.value.empty()) return 1e300;
-  const Vec3 u = (p - f.origin) / f.h;
-  const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
-            z = static_cast<int>(std::floor(u.z() + 0.5));
-  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return box_distance(bounds_, p);
-  const Vec3 node = f.origin + f.h * Vec3(x, y, z);
-  return f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x] - (p - node).norm();
+  Vec3 node;
+  const float* v = nearest_node(p, node);
+  if (!v) return field_->value.empty() ? 1e300 : box_distance(bounds_, p);
+  return *v - (p - node).norm();
 }
 
 }  // namespace anthroplan

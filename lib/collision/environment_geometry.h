@@ -76,6 +76,8 @@ class EnvironmentGeometry {
   struct Field;
   struct Embree;
   void build_field() const;
+  /// The field value at the node nearest p (and that node), or null beyond the grid. Builds the field.
+  const float* nearest_node(const Vec3& p, Vec3& node) const;
 
   std::vector<ObstaclePiece> pieces_;
   Aabb bounds_;

@@ -84,13 +84,19 @@ void check_geometry(const std::string& path, const TiXmlElement* geometry) {
   }
 }
 
-UrdfDocument read_document(const std::string& path) {
-  TiXmlDocument doc;
+/// Parses an XML file whose root must be <robot> (URDF, SRDF); returns that root.
+const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) {
   if (!doc.LoadFile(path.c_str()))
     throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     throw InputError(path, robot ? robot->Row() : 0, "expected a <robot> root element");
+  return robot;
+}
+
+UrdfDocument read_document(const std::string& path) {
+  TiXmlDocument doc;
+  const TiXmlElement* robot = load_robot_xml(path, doc);
   UrdfDocument d;
   int order = 0;
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -145,11 +151,7 @@ UrdfDocument read_document(const std::string& path) {
 std::vector<std::pair<std::string, std::string>> read_srdf(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open SRDF file (missing or not a file)");
   TiXmlDocument doc;
-  if (!doc.LoadFile(path.c_str()))
-    throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
-  const TiXmlElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot")
-    throw InputError(path, robot ? robot->Row() : 0, "expected a <robot> root element");
+  const TiXmlElement* robot = load_robot_xml(path, doc);
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const TiXmlElement* e = robot->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {

@@ -108,6 +108,19 @@ TEST(CheckCommand, ValidMotionBenchMakerProblemPrintsFigureObstaclesAndClearance
   EXPECT_NE(r.err.find("ignoring joints"), std::string::npos);  // head_pan and the gripper joints
 }
 
+TEST(CheckCommand, PlainBaxterGrippersPutAFingerInTheShelfWhereTheBenchmarkGrippersDoNot) {
+  // ../shared/external/README.md: with baxter.urdf about 7% of the benchmark's goals put a finger inside a
+  // shelf wall (the r-finger tip box is mirrored); with baxter_mbm.urdf every start and goal is free.
+  const std::string dir = ANTHROPLAN_MBM_DIR "/problems/bookshelf_tall_both_arms_easy_baxter/";
+  const std::string problem = " --srdf " + test::kBaxterSrdf + " --scene " + dir + "scene0035.yaml --request " + dir +
+                              "request0035.yaml";
+  const CommandRun plain = run_anthroplan("check --urdf " + test::kBaxterUrdf + problem, test::kTestData);
+  EXPECT_EQ(plain.exit_code, 1);
+  EXPECT_NE(plain.out.find("in collision: r_gripper_r_finger - obstacle 'side_left'"), std::string::npos) << plain.out;
+  const CommandRun mbm = run_anthroplan("check --urdf " + test::kBaxterMbmUrdf + problem, test::kTestData);
+  EXPECT_EQ(mbm.exit_code, 0) << mbm.out;
+}
+
 TEST(CheckCommand, AGoalInCollisionExitsOneAndNamesThePair) {
   test::TempDir dir;
   const std::string ok = test::kTestData + "/broken/ok/";
