@@ -43,6 +43,10 @@ add_library(anthroplan_scene lib/scene/yaml_reader.cpp lib/scene/planning_scene.
   lib/scene/problem.cpp)
 target_link_libraries(anthroplan_scene PUBLIC anthroplan_collision PRIVATE yaml-cpp)
 
+# cspace: one Cspace group: grid, forbidden map, distance transform, regions, region graph, A*.
+add_library(anthroplan_cspace lib/cspace/cspace_grid.cpp lib/cspace/group_search.cpp)
+target_link_libraries(anthroplan_cspace PUBLIC anthroplan_core PRIVATE Threads::Threads)
+
 # cli: the anthroplan command.
 add_executable(anthroplan lib/cli/main.cpp lib/cli/check_command.cpp)
 target_link_libraries(anthroplan PRIVATE anthroplan_scene)

@@ -20,5 +20,6 @@ anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.c
 anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collision/test_fast_vs_exact.cpp
   LIBS anthroplan_scene)
 anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
+anthroplan_test(test_cspace SOURCES cspace/test_group_search.cpp LIBS anthroplan_cspace)
 anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)

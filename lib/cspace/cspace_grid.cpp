@@ -1,0 +1,150 @@
+#include "cspace/cspace_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace anthroplan {
+
+CspaceGrid::CspaceGrid(std::vector<GridAxis> axes) : axes_(std::move(axes)) {
+  if (axes_.empty() || axes_.size() > 4) throw std::invalid_argument("a Cspace grid has 1 to 4 axes");
+  stride_.assign(axes_.size(), 1);
+  for (int a = dims() - 1; a >= 0; --a) {
+    if (axes_[a].cells < 1 || !(axes_[a].lo < axes_[a].hi)) throw std::invalid_argument("bad Cspace grid axis");
+    stride_[a] = count_;
+    count_ *= axes_[a].cells;
+  }
+  state_.assign(count_, 0);
+}
+
+std::vector<int> CspaceGrid::coords(int64_t cell) const {
+  std::vector<int> c(dims());
+  for (int a = 0; a < dims(); ++a) {
+    c[a] = static_cast<int>(cell / stride_[a]);
+    cell %= stride_[a];
+  }
+  return c;
+}
+
+int64_t CspaceGrid::index(const std::vector<int>& c) const {
+  int64_t i = 0;
+  for (int a = 0; a < dims(); ++a) i += c[a] * stride_[a];
+  return i;
+}
+
+std::vector<double> CspaceGrid::centre(int64_t cell) const {
+  const std::vector<int> c = coords(cell);
+  std::vector<double> p(dims());
+  for (int a = 0; a < dims(); ++a)
+    p[a] = axes_[a].lo + (c[a] + 0.5) * (axes_[a].hi - axes_[a].lo) / axes_[a].cells;
+  return p;
+}
+
+int64_t CspaceGrid::cell_of(const std::vector<double>& point) const {
+  std::vector<int> c(dims());
+  for (int a = 0; a < dims(); ++a) {
+    const double u = (point[a] - axes_[a].lo) / (axes_[a].hi - axes_[a].lo) * axes_[a].cells;
+    c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, axes_[a].cells - 1);
+  }
+  return index(c);
+}
+
+int64_t CspaceGrid::classify_all(const CellTest& test, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<int64_t> done(threads, 0);
+  // Cells are independent: thread k takes cells k, k + threads, ... The map does not depend on `threads`.
+  auto work = [&](int k) {
+    for (int64_t c = k; c < count_; c += threads) {
+      if (state_[c] != 0) continue;
+      state_[c] = test(centre(c)) ? 2 : 1;
+      ++done[k];
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
+  work(0);
+  for (auto& t : pool) t.join();
+  int64_t n = 0;
+  for (int64_t d : done) n += d;
+  classified_ += n;
+  return n;
+}
+
+bool CspaceGrid::forbidden(int64_t cell, const CellTest& test) {
+  if (state_[cell] == 0) {
+    state_[cell] = test(centre(cell)) ? 2 : 1;
+    ++classified_;
+  }
+  return state_[cell] == 2;
+}
+
+double CspaceGrid::free_fraction() const {
+  int64_t known = 0, free = 0;
+  for (uint8_t s : state_) {
+    known += s != 0;
+    free += s == 1;
+  }
+  return known ? static_cast<double>(free) / known : 0.0;
+}
+
+namespace {
+
+/// One pass of the Felzenszwalb-Huttenlocher 1-D squared distance transform over f (length n) into d.
+void edt_1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
+  const int n = static_cast<int>(f.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  int k = 0;
+  v[0] = 0;
+  z[0] = -inf;
+  z[1] = inf;
+  for (int q = 1; q < n; ++q) {
+    if (!std::isfinite(f[q])) continue;
+    if (!std::isfinite(f[v[k]])) {  // the envelope so far is empty
+      v[k] = q;
+      continue;
+    }
+    double s = ((f[q] + q * 1.0 * q) - (f[v[k]] + v[k] * 1.0 * v[k])) / (2.0 * q - 2.0 * v[k]);
+    while (k > 0 && s <= z[k]) {
+      --k;
+      s = ((f[q] + q * 1.0 * q) - (f[v[k]] + v[k] * 1.0 * v[k])) / (2.0 * q - 2.0 * v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = inf;
+  }
+  if (!std::isfinite(f[v[0]])) {
+    std::fill(d.begin(), d.end(), inf);
+    return;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    d[q] = (q - v[k]) * 1.0 * (q - v[k]) + f[v[k]];
+  }
+}
+
+}  // namespace
+
+void CspaceGrid::compute_distance_transform() {
+  const double inf = std::numeric_limits<double>::infinity();
+  edt_sq_.assign(count_, inf);
+  for (int64_t c = 0; c < count_; ++c)
+    if (state_[c] == 2) edt_sq_[c] = 0.0;
+  // Separable: one 1-D transform along each axis in turn.
+  for (int a = 0; a < dims(); ++a) {
+    const int n = axes_[a].cells;
+    std::vector<double> f(n), d(n), z(n + 1);
+    std::vector<int> v(n);
+    for (int64_t base = 0; base < count_; ++base) {
+      if ((base / stride_[a]) % n != 0) continue;  // one line per start cell with coordinate 0 on axis a
+      for (int i = 0; i < n; ++i) f[i] = edt_sq_[base + i * stride_[a]];
+      edt_1d(f, d, v, z);
+      for (int i = 0; i < n; ++i) edt_sq_[base + i * stride_[a]] = d[i];
+    }
+  }
+}
+
+}  // namespace anthroplan

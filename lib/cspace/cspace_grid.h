@@ -1,0 +1,63 @@
+#pragma once
+/// One Cspace group's grid (DESIGN.md §3): axis 0 is the parameter t in [0, 1] along the preceding group's
+/// path (or a joint, for a group without a parameter), the other axes the group's own 1 to 3 joints. Cells
+/// are classified free or forbidden by a caller-supplied test at their centres; a Euclidean distance
+/// transform of the forbidden map gives each cell's clearance in cells.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace anthroplan {
+
+struct GridAxis {
+  double lo = 0.0, hi = 1.0;  ///< the axis' range (rad, m, or the unitless parameter)
+  int cells = 32;             ///< cells along the axis (>= 1)
+};
+
+/// "Is the configuration at this Cspace point forbidden?" Must be thread-safe and deterministic.
+using CellTest = std::function<bool(const std::vector<double>& point)>;
+
+class CspaceGrid {
+ public:
+  /// @pre 1 <= axes.size() <= 4, every axis with cells >= 1 and lo < hi.
+  explicit CspaceGrid(std::vector<GridAxis> axes);
+
+  int dims() const { return static_cast<int>(axes_.size()); }
+  const std::vector<GridAxis>& axes() const { return axes_; }
+  int64_t cell_count() const { return count_; }
+  int64_t stride(int axis) const { return stride_[axis]; }
+  /// Coordinates (cell indices) of a cell, and back. Axis 0 varies slowest; the last axis fastest.
+  std::vector<int> coords(int64_t cell) const;
+  int64_t index(const std::vector<int>& coords) const;
+  /// The Cspace point at a cell's centre.
+  std::vector<double> centre(int64_t cell) const;
+  /// The cell holding a Cspace point (clamped into the grid).
+  int64_t cell_of(const std::vector<double>& point) const;
+
+  /// Classifies every cell (the paper's full slices) on `threads` threads (0: all cores); the same map at any
+  /// thread count. Returns the number of cells classified.
+  int64_t classify_all(const CellTest& forbidden, int threads);
+  /// Classifies one cell now if it is not yet known (lazy evaluation); returns whether it is forbidden.
+  bool forbidden(int64_t cell, const CellTest& test);
+  /// 0 unknown, 1 free, 2 forbidden.
+  uint8_t state(int64_t cell) const { return state_[cell]; }
+  int64_t classified() const { return classified_; }
+  double free_fraction() const;
+
+  /// Exact Euclidean distance transform (in cells) from every cell to the nearest forbidden cell, over a
+  /// fully classified grid; cells beyond the grid count as free. @pre classify_all was called.
+  void compute_distance_transform();
+  /// Squared distance (cells^2) to the nearest forbidden cell; 0 for a forbidden cell.
+  double clearance_sq(int64_t cell) const { return edt_sq_[cell]; }
+  bool has_distance_transform() const { return !edt_sq_.empty(); }
+
+ private:
+  std::vector<GridAxis> axes_;
+  std::vector<int64_t> stride_;
+  int64_t count_ = 1;
+  std::vector<uint8_t> state_;
+  int64_t classified_ = 0;
+  std::vector<double> edt_sq_;
+};
+
+}  // namespace anthroplan

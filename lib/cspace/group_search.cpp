@@ -1,0 +1,328 @@
+#include "cspace/group_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <tuple>
+
+namespace anthroplan {
+
+namespace {
+
+/// Which cells a path may use at clearance c.
+class Admissibility {
+ public:
+  Admissibility(CspaceGrid& grid, const CellTest& test, bool lazy, int c, int64_t start, int64_t goal)
+      : grid_(grid), test_(test), lazy_(lazy), c_(c), start_(grid.coords(start)), goal_(grid.coords(goal)),
+        memo_(lazy ? grid.cell_count() : 0, 0) {}
+
+  bool operator()(int64_t cell) {
+    if (grid_.forbidden(cell, test_)) return false;
+    const std::vector<int> x = grid_.coords(cell);
+    // Near the ends the path may come as close as the start or goal themselves.
+    if (distance_sq(x, start_) <= c_ * c_ || distance_sq(x, goal_) <= c_ * c_) return true;
+    if (c_ == 0) return true;
+    if (!lazy_) return grid_.clearance_sq(cell) > static_cast<double>(c_) * c_;
+    if (memo_[cell]) return memo_[cell] == 1;
+    // No forbidden cell within Euclidean distance c (cells beyond the grid count as free), as the
+    // distance transform would say.
+    bool ok = true;
+    std::vector<int> y(x.size());
+    const int n = grid_.dims();
+    std::vector<int> offset(n, -c_);
+    while (ok) {
+      int64_t r2 = 0;
+      bool inside = true;
+      for (int a = 0; a < n; ++a) {
+        y[a] = x[a] + offset[a];
+        r2 += static_cast<int64_t>(offset[a]) * offset[a];
+        inside = inside && y[a] >= 0 && y[a] < grid_.axes()[a].cells;
+      }
+      if (inside && r2 <= static_cast<int64_t>(c_) * c_ && grid_.forbidden(grid_.index(y), test_)) ok = false;
+      int a = n - 1;
+      while (a >= 0 && ++offset[a] > c_) offset[a--] = -c_;
+      if (a < 0) break;
+    }
+    memo_[cell] = ok ? 1 : 2;
+    return ok;
+  }
+
+ private:
+  static int64_t distance_sq(const std::vector<int>& a, const std::vector<int>& b) {
+    int64_t s = 0;
+    for (size_t i = 0; i < a.size(); ++i) s += static_cast<int64_t>(a[i] - b[i]) * (a[i] - b[i]);
+    return s;
+  }
+  CspaceGrid& grid_;
+  const CellTest& test_;
+  bool lazy_;
+  int c_;
+  std::vector<int> start_, goal_;
+  std::vector<uint8_t> memo_;
+};
+
+/// Face neighbours of a cell (2 per axis), in a fixed order; `temporal` drops the step back along axis 0.
+void neighbours(const CspaceGrid& grid, int64_t cell, bool temporal, std::vector<int64_t>& out) {
+  out.clear();
+  const std::vector<int> x = grid.coords(cell);
+  for (int a = 0; a < grid.dims(); ++a) {
+    if (x[a] > 0 && !(temporal && a == 0)) out.push_back(cell - grid.stride(a));
+    if (x[a] + 1 < grid.axes()[a].cells) out.push_back(cell + grid.stride(a));
+  }
+}
+
+/// A* over cells. `allowed` says which cells may be entered; `step_cost` the cost of entering a cell (>= 1).
+/// Heuristic: Manhattan distance in cells (consistent with unit steps). Ties broken by cell index.
+template <class Allowed, class StepCost>
+std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t goal, bool temporal, Allowed allowed,
+                                StepCost step_cost) {
+  const std::vector<int> g = grid.coords(goal);
+  auto h = [&](int64_t c) {
+    const std::vector<int> x = grid.coords(c);
+    double s = 0;
+    for (int a = 0; a < grid.dims(); ++a) s += std::abs(x[a] - g[a]);
+    return s;
+  };
+  using Entry = std::tuple<double, double, int64_t>;  // f, -g (prefer deeper), cell
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::map<int64_t, double> best;
+  std::map<int64_t, int64_t> parent;
+  best[start] = 0;
+  open.emplace(h(start), 0.0, start);
+  std::vector<int64_t> nb;
+  while (!open.empty()) {
+    const auto [f, neg_g, c] = open.top();
+    open.pop();
+    const double gc = -neg_g;
+    if (gc > best[c]) continue;
+    if (c == goal) {
+      std::vector<int64_t> path{goal};
+      while (path.back() != start) path.push_back(parent[path.back()]);
+      std::reverse(path.begin(), path.end());
+      return path;
+    }
+    neighbours(grid, c, temporal, nb);
+    for (int64_t n : nb) {
+      if (!allowed(n)) continue;
+      const double gn = gc + step_cost(n);
+      auto it = best.find(n);
+      if (it != best.end() && it->second <= gn) continue;
+      best[n] = gn;
+      parent[n] = c;
+      open.emplace(gn + h(n), -gn, n);
+    }
+  }
+  return {};
+}
+
+/// Regions after Lozano-Perez: maximal runs of admissible cells along the last axis (intervals), merged
+/// with their neighbour in the next slice along axis 0 when the two see only each other and overlap over at
+/// least half of the longer one (so that a narrow neck starts a region of its own).
+struct Regions {
+  std::vector<int> of_cell;                    // region per cell, -1 for inadmissible
+  int count = 0;
+  std::vector<std::vector<int>> adjacent;      // region graph, sorted
+  std::vector<std::vector<double>> centroid;   // per region, in cell units
+};
+
+int find(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+template <class Allowed>
+Regions decompose(const CspaceGrid& grid, Allowed allowed) {
+  const int n = grid.dims();
+  const int last = n - 1;
+  const int64_t cells = grid.cell_count();
+  std::vector<int> interval(cells, -1);
+  std::vector<std::pair<int, int>> span;  // per interval: first and last cell index along the last axis
+  int intervals = 0;
+  for (int64_t c = 0; c < cells; ++c) {
+    if (!allowed(c)) continue;
+    const int along = grid.coords(c)[last];
+    const bool continues = along > 0 && interval[c - 1] >= 0;
+    interval[c] = continues ? interval[c - 1] : intervals++;
+    if (!continues) span.emplace_back(along, along);
+    span[interval[c]].second = along;
+  }
+  // Interval adjacency across each non-last axis (face neighbours).
+  std::vector<std::vector<std::vector<int>>> across(n, std::vector<std::vector<int>>(intervals));  // [axis][interval] -> +1 side
+  std::vector<std::vector<std::vector<int>>> back(n, std::vector<std::vector<int>>(intervals));
+  for (int64_t c = 0; c < cells; ++c) {
+    if (interval[c] < 0) continue;
+    const std::vector<int> x = grid.coords(c);
+    for (int a = 0; a < last; ++a) {
+      if (x[a] + 1 >= grid.axes()[a].cells) continue;
+      const int o = interval[c + grid.stride(a)];
+      if (o < 0) continue;
+      auto& f = across[a][interval[c]];
+      if (f.empty() || f.back() != o) f.push_back(o);
+      auto& b = back[a][o];
+      if (b.empty() || b.back() != interval[c]) b.push_back(interval[c]);
+    }
+  }
+  std::vector<int> parent(intervals);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i = 0; i < intervals && n > 1; ++i) {
+    auto& f = across[0][i];
+    std::sort(f.begin(), f.end());
+    f.erase(std::unique(f.begin(), f.end()), f.end());
+  }
+  for (int i = 0; i < intervals && n > 1; ++i) {
+    auto& b = back[0][i];
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+  }
+  for (int i = 0; i < intervals && n > 1; ++i) {
+    if (across[0][i].size() != 1 || back[0][across[0][i][0]].size() != 1) continue;
+    const int o = across[0][i][0];
+    const int overlap = std::min(span[i].second, span[o].second) - std::max(span[i].first, span[o].first) + 1;
+    const int longer = std::max(span[i].second - span[i].first, span[o].second - span[o].first) + 1;
+    if (2 * overlap >= longer) parent[find(parent, o)] = find(parent, i);
+  }
+  Regions r;
+  std::map<int, int> id;
+  std::vector<int> region_of_interval(intervals);
+  for (int i = 0; i < intervals; ++i) {
+    const int root = find(parent, i);
+    auto it = id.emplace(root, static_cast<int>(id.size())).first;
+    region_of_interval[i] = it->second;
+  }
+  r.count = static_cast<int>(id.size());
+  r.of_cell.assign(cells, -1);
+  r.adjacent.assign(r.count, {});
+  r.centroid.assign(r.count, std::vector<double>(n, 0.0));
+  std::vector<int64_t> size(r.count, 0);
+  for (int64_t c = 0; c < cells; ++c) {
+    if (interval[c] < 0) continue;
+    const int reg = region_of_interval[interval[c]];
+    r.of_cell[c] = reg;
+    const std::vector<int> x = grid.coords(c);
+    for (int a = 0; a < n; ++a) r.centroid[reg][a] += x[a];
+    ++size[reg];
+  }
+  for (int k = 0; k < r.count; ++k)
+    for (int a = 0; a < n; ++a) r.centroid[k][a] /= static_cast<double>(size[k]);
+  for (int a = 0; a < last; ++a)
+    for (int i = 0; i < intervals; ++i)
+      for (int o : across[a][i]) {
+        const int ri = region_of_interval[i], ro = region_of_interval[o];
+        if (ri == ro) continue;
+        r.adjacent[ri].push_back(ro);
+        r.adjacent[ro].push_back(ri);
+      }
+  for (auto& adj : r.adjacent) {
+    std::sort(adj.begin(), adj.end());
+    adj.erase(std::unique(adj.begin(), adj.end()), adj.end());
+  }
+  return r;
+}
+
+/// A* over the region graph between region centroids (Euclidean, cell units).
+std::vector<int> region_astar(const Regions& r, int from, int to) {
+  auto dist = [&](int a, int b) {
+    double s = 0;
+    for (size_t k = 0; k < r.centroid[a].size(); ++k) s += std::pow(r.centroid[a][k] - r.centroid[b][k], 2);
+    return std::sqrt(s);
+  };
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  std::vector<double> best(r.count, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(r.count, -1);
+  best[from] = 0;
+  open.emplace(dist(from, to), from);
+  while (!open.empty()) {
+    const auto [f, k] = open.top();
+    open.pop();
+    if (k == to) {
+      std::vector<int> seq{to};
+      while (seq.back() != from) seq.push_back(parent[seq.back()]);
+      std::reverse(seq.begin(), seq.end());
+      return seq;
+    }
+    if (f - dist(k, to) > best[k] + 1e-12) continue;
+    for (int n : r.adjacent[k]) {
+      const double g = best[k] + dist(k, n);
+      if (g < best[n] - 1e-12) {
+        best[n] = g;
+        parent[n] = k;
+        open.emplace(g + dist(n, to), n);
+      }
+    }
+  }
+  return {};
+}
+
+/// Cell centres of a cell path, with the exact start and goal at its ends and straight runs collapsed.
+std::vector<std::vector<double>> to_points(const CspaceGrid& grid, const std::vector<int64_t>& cells,
+                                           const std::vector<double>& start, const std::vector<double>& goal) {
+  std::vector<std::vector<double>> pts{start};
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i > 0 && i + 1 < cells.size() && cells[i] - cells[i - 1] == cells[i + 1] - cells[i]) continue;
+    pts.push_back(grid.centre(cells[i]));
+  }
+  pts.push_back(goal);
+  return pts;
+}
+
+}  // namespace
+
+GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& start, const std::vector<double>& goal,
+                               const CellTest& forbidden, const GroupSearchSettings& settings) {
+  GroupSearchResult result;
+  const bool lazy = settings.evaluation == GroupSearchSettings::Evaluation::lazy &&
+                    settings.search == GroupSearchSettings::Search::cells;
+  const bool temporal = settings.temporal && grid.dims() > 1;
+  const int64_t s = grid.cell_of(start), g = grid.cell_of(goal);
+  if (!lazy) {
+    grid.classify_all(forbidden, settings.threads);
+    grid.compute_distance_transform();
+  }
+  std::ostringstream res;
+  for (int a = 0; a < grid.dims(); ++a) res << (a ? "x" : "") << grid.axes()[a].cells;
+  if (grid.forbidden(s, forbidden)) {
+    result.failure = "start cell forbidden at " + res.str();
+    return result;
+  }
+  if (grid.forbidden(g, forbidden)) {
+    result.failure = "goal cell forbidden at " + res.str();
+    return result;
+  }
+  for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
+    Admissibility admissible(grid, forbidden, lazy, c, s, g);
+    std::vector<int64_t> cells;
+    if (settings.search == GroupSearchSettings::Search::cells || temporal) {
+      cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; });
+    } else {
+      std::vector<char> ok(grid.cell_count());
+      for (int64_t k = 0; k < grid.cell_count(); ++k) ok[k] = admissible(k);
+      const Regions regions = decompose(grid, [&](int64_t k) { return ok[k] != 0; });
+      result.regions = regions.count;
+      const int rs = regions.of_cell[s], rg = regions.of_cell[g];
+      const std::vector<int> seq = region_astar(regions, rs, rg);
+      if (!seq.empty()) {
+        // Through the chosen regions only, preferring cells far from forbidden ones (the centre of free space).
+        std::vector<char> chosen(regions.count, 0);
+        for (int k : seq) chosen[k] = 1;
+        cells = cell_astar(
+            grid, s, g, false, [&](int64_t n) { return regions.of_cell[n] >= 0 && chosen[regions.of_cell[n]]; },
+            [&](int64_t n) { return 1.0 + 4.0 / (1.0 + std::sqrt(grid.clearance_sq(n))); });
+        result.region_sequence = seq;
+      }
+    }
+    if (!cells.empty()) {
+      result.found = true;
+      result.clearance_cells_used = c;
+      result.path = to_points(grid, cells, start, goal);
+      return result;
+    }
+  }
+  result.failure = std::string(temporal ? "no temporal path" : "goal region unreachable") + " at " + res.str();
+  return result;
+}
+
+}  // namespace anthroplan

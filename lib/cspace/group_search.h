@@ -1,0 +1,42 @@
+#pragma once
+/// The paper's basic algorithm inside one Cspace group: classify cells, keep a clearance from forbidden
+/// cells, decompose the free space into regions (after Lozano-Perez: free intervals along the last axis,
+/// merged across adjacent slices), search the region graph with A* from the start's region to the goal's,
+/// and lead the path through the chosen regions near the centre of free space. A cell-level A* is the second
+/// search (for the ablations), and the one that evaluates lazily.
+#include <string>
+#include <vector>
+
+#include "cspace/cspace_grid.h"
+
+namespace anthroplan {
+
+struct GroupSearchSettings {
+  /// The clearance variable: path cells are farther than this many cells from every forbidden cell, except
+  /// within that many cells of the start and goal cells. Relaxed one cell at a time down to 0 when no path
+  /// exists; the result says what was used.
+  int clearance_cells = 2;
+  /// Temporal parameter: axis 0 (the parameter t) never decreases along the path. Nontemporal by default.
+  bool temporal = false;
+  enum class Search { regions, cells } search = Search::regions;
+  /// eager: classify every cell first (the paper's full slices); lazy: only the cells the search reaches
+  /// (cell search only; region search always classifies every cell). Both give the same path.
+  enum class Evaluation { eager, lazy } evaluation = Evaluation::eager;
+  int threads = 0;  ///< for eager classification; 0: all cores
+};
+
+struct GroupSearchResult {
+  bool found = false;
+  std::vector<std::vector<double>> path;  ///< Cspace points, first the start, last the goal
+  int clearance_cells_used = -1;          ///< the clearance the path keeps (after relaxation)
+  int regions = 0;                        ///< regions of the decomposition (region search)
+  std::vector<int> region_sequence;       ///< regions the path passes through, in order
+  std::string failure;                    ///< why, when not found
+};
+
+/// Plans from `start` to `goal` (Cspace points, inside the grid) in `grid`, classifying cells with
+/// `forbidden` as needed. Deterministic: the same inputs give the same path at any thread count.
+GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& start, const std::vector<double>& goal,
+                               const CellTest& forbidden, const GroupSearchSettings& settings);
+
+}  // namespace anthroplan

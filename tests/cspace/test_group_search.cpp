@@ -1,0 +1,171 @@
+// The basic algorithm on constructed Cspaces with known answers.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "cspace/group_search.h"
+
+namespace anthroplan {
+namespace {
+
+/// A 2-D Cspace over [0,1] x [0,1]: a wall at t in [0.45, 0.55] with a gap at q in [gap_lo, gap_hi].
+CellTest wall_with_gap(double gap_lo, double gap_hi) {
+  return [=](const std::vector<double>& p) { return p[0] > 0.45 && p[0] < 0.55 && !(p[1] > gap_lo && p[1] < gap_hi); };
+}
+
+CspaceGrid grid2(int n) { return CspaceGrid({{0, 1, n}, {0, 1, n}}); }
+
+/// Every segment of the path stays in admissible cells: sample it finely and test the map.
+void expect_path_free(const CspaceGrid& grid, const GroupSearchResult& r, const CellTest& test) {
+  ASSERT_TRUE(r.found) << r.failure;
+  for (size_t i = 1; i < r.path.size(); ++i)
+    for (int k = 0; k <= 50; ++k) {
+      std::vector<double> p(grid.dims());
+      for (int a = 0; a < grid.dims(); ++a) p[a] = r.path[i - 1][a] + (r.path[i][a] - r.path[i - 1][a]) * k / 50.0;
+      EXPECT_FALSE(test(grid.centre(grid.cell_of(p)))) << "segment " << i;
+    }
+}
+
+TEST(GroupSearch, RegionSearchFindsThePathThroughTheGap) {
+  const CellTest test = wall_with_gap(0.6, 0.8);
+  CspaceGrid grid = grid2(40);
+  const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, test, {});
+  expect_path_free(grid, r, test);
+  EXPECT_EQ(r.clearance_cells_used, 2);
+  EXPECT_GT(r.regions, 1);
+  EXPECT_GE(r.region_sequence.size(), 2u);
+  bool through_gap = false;  // some point of some segment lies in the gap
+  for (size_t i = 1; i < r.path.size(); ++i)
+    for (int k = 0; k <= 20; ++k) {
+      const double t = r.path[i - 1][0] + (r.path[i][0] - r.path[i - 1][0]) * k / 20.0;
+      const double q = r.path[i - 1][1] + (r.path[i][1] - r.path[i - 1][1]) * k / 20.0;
+      through_gap = through_gap || (t > 0.45 && t < 0.55 && q > 0.6 && q < 0.8);
+    }
+  EXPECT_TRUE(through_gap);
+  EXPECT_EQ(r.path.front(), (std::vector<double>{0.1, 0.1}));
+  EXPECT_EQ(r.path.back(), (std::vector<double>{0.9, 0.1}));
+}
+
+TEST(GroupSearch, PathKeepsToTheCentreOfTheGap) {
+  CspaceGrid grid = grid2(60);
+  const GroupSearchResult r = search_group(grid, {0.1, 0.5}, {0.9, 0.5}, wall_with_gap(0.4, 0.8), {});
+  ASSERT_TRUE(r.found);
+  int in_band = 0;
+  for (size_t i = 1; i < r.path.size(); ++i)
+    for (int k = 0; k <= 20; ++k) {
+      const double t = r.path[i - 1][0] + (r.path[i][0] - r.path[i - 1][0]) * k / 20.0;
+      const double q = r.path[i - 1][1] + (r.path[i][1] - r.path[i - 1][1]) * k / 20.0;
+      if (t > 0.46 && t < 0.54) {
+        ++in_band;
+        EXPECT_NEAR(q, 0.6, 0.06);  // the gap spans q in (0.4, 0.8)
+      }
+    }
+  EXPECT_GT(in_band, 0);
+}
+
+TEST(GroupSearch, ClearanceIsRelaxedWhenTheGapIsNarrowAndTheResultSaysSo) {
+  CspaceGrid grid = grid2(40);  // cells of 0.025: a gap of 0.1 holds 3-4 cells
+  GroupSearchSettings s;
+  s.clearance_cells = 4;
+  const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, wall_with_gap(0.6, 0.7), s);
+  ASSERT_TRUE(r.found) << r.failure;
+  EXPECT_LT(r.clearance_cells_used, 4);
+  EXPECT_GE(r.clearance_cells_used, 0);
+}
+
+TEST(GroupSearch, NoGapMeansNoPathWithAReason) {
+  CspaceGrid grid = grid2(30);
+  const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, wall_with_gap(2, 3), {});
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.failure.find("unreachable at 30x30"), std::string::npos) << r.failure;
+}
+
+TEST(GroupSearch, NontemporalBacksUpWhereTemporalCannot) {
+  // A U-shaped trap: from the start the only way out goes back in t before going forward.
+  const CellTest trap = [](const std::vector<double>& p) {
+    const double t = p[0], q = p[1];
+    const bool wall_ahead = t > 0.5 && t < 0.6 && q < 0.7;      // blocks forward motion below q = 0.7
+    const bool roof = q > 0.4 && q < 0.5 && t > 0.2 && t < 0.6;  // blocks climbing at t in (0.2, 0.6)
+    return wall_ahead || roof;
+  };
+  CspaceGrid grid = grid2(40);
+  const GroupSearchResult back = search_group(grid, {0.4, 0.1}, {0.9, 0.1}, trap, {});
+  expect_path_free(grid, back, trap);
+  bool backed_up = false;
+  for (size_t i = 1; i < back.path.size(); ++i) backed_up = backed_up || back.path[i][0] < back.path[i - 1][0] - 1e-12;
+  EXPECT_TRUE(backed_up);
+  GroupSearchSettings temporal;
+  temporal.temporal = true;
+  CspaceGrid grid_t = grid2(40);
+  const GroupSearchResult forward = search_group(grid_t, {0.4, 0.1}, {0.9, 0.1}, trap, temporal);
+  EXPECT_FALSE(forward.found);
+  EXPECT_NE(forward.failure.find("no temporal path"), std::string::npos);
+}
+
+TEST(GroupSearch, EagerAndLazyCellSearchGiveTheSamePathAndLazyClassifiesFewerCells) {
+  const CellTest test = wall_with_gap(0.6, 0.8);
+  GroupSearchSettings s;
+  s.search = GroupSearchSettings::Search::cells;
+  CspaceGrid eager_grid({{0, 1, 24}, {0, 1, 24}, {-1, 1, 24}});
+  const auto test3 = [&](const std::vector<double>& p) { return test({p[0], p[1]}) || (p[2] > 0.5 && p[0] > 0.3); };
+  const GroupSearchResult eager = search_group(eager_grid, {0.1, 0.1, 0}, {0.9, 0.1, 0}, test3, s);
+  s.evaluation = GroupSearchSettings::Evaluation::lazy;
+  CspaceGrid lazy_grid({{0, 1, 24}, {0, 1, 24}, {-1, 1, 24}});
+  const GroupSearchResult lazy = search_group(lazy_grid, {0.1, 0.1, 0}, {0.9, 0.1, 0}, test3, s);
+  ASSERT_TRUE(eager.found);
+  EXPECT_EQ(eager.path, lazy.path);
+  EXPECT_EQ(eager.clearance_cells_used, lazy.clearance_cells_used);
+  EXPECT_LT(lazy_grid.classified(), eager_grid.classified());
+  EXPECT_EQ(eager_grid.classified(), eager_grid.cell_count());
+}
+
+TEST(GroupSearch, ThreadCountDoesNotChangeTheResult) {
+  const CellTest test = wall_with_gap(0.3, 0.5);
+  std::vector<std::vector<std::vector<double>>> paths;
+  for (int threads : {1, 2, 5}) {
+    GroupSearchSettings s;
+    s.threads = threads;
+    CspaceGrid grid({{0, 1, 32}, {0, 1, 32}, {0, 1, 8}});
+    const auto test3 = [&](const std::vector<double>& p) { return test({p[0], p[1]}); };
+    paths.push_back(search_group(grid, {0.1, 0.1, 0.5}, {0.9, 0.9, 0.5}, test3, s).path);
+  }
+  EXPECT_FALSE(paths[0].empty());
+  EXPECT_EQ(paths[0], paths[1]);
+  EXPECT_EQ(paths[0], paths[2]);
+}
+
+TEST(CspaceGrid, DistanceTransformMatchesBruteForce) {
+  CspaceGrid grid({{0, 1, 13}, {0, 1, 9}, {0, 1, 7}});
+  const CellTest test = [](const std::vector<double>& p) {
+    return std::fmod(p[0] * 37 + p[1] * 11 + p[2] * 5, 1.0) < 0.08;
+  };
+  grid.classify_all(test, 2);
+  grid.compute_distance_transform();
+  for (int64_t c = 0; c < grid.cell_count(); ++c) {
+    const auto x = grid.coords(c);
+    double best = std::numeric_limits<double>::infinity();
+    for (int64_t o = 0; o < grid.cell_count(); ++o) {
+      if (grid.state(o) != 2) continue;
+      const auto y = grid.coords(o);
+      double d = 0;
+      for (int a = 0; a < 3; ++a) d += (x[a] - y[a]) * 1.0 * (x[a] - y[a]);
+      best = std::min(best, d);
+    }
+    ASSERT_EQ(grid.clearance_sq(c), best) << c;
+  }
+}
+
+TEST(CspaceGrid, IndexCoordsAndCentresRoundTrip) {
+  const CspaceGrid grid({{-1, 1, 4}, {0, 2, 5}});
+  for (int64_t c = 0; c < grid.cell_count(); ++c) {
+    EXPECT_EQ(grid.index(grid.coords(c)), c);
+    EXPECT_EQ(grid.cell_of(grid.centre(c)), c);
+  }
+  EXPECT_DOUBLE_EQ(grid.centre(0)[0], -0.75);
+  EXPECT_DOUBLE_EQ(grid.centre(0)[1], 0.2);
+  EXPECT_EQ(grid.cell_of({5, 5}), grid.cell_count() - 1);  // clamped
+}
+
+}  // namespace
+}  // namespace anthroplan
