@@ -305,12 +305,38 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       const int rs = regions.of_cell[s], rg = regions.of_cell[g];
       const std::vector<int> seq = region_astar(regions, rs, rg);
       if (!seq.empty()) {
-        // Through the chosen regions only, preferring cells far from forbidden ones (the centre of free space).
+        // Through the centre of each region between the start's and the goal's: its cell farthest from
+        // forbidden cells (ties: nearest its centroid), joined by cell A* inside the chosen regions.
         std::vector<char> chosen(regions.count, 0);
         for (int k : seq) chosen[k] = 1;
-        cells = cell_astar(
-            grid, s, g, false, [&](int64_t n) { return regions.of_cell[n] >= 0 && chosen[regions.of_cell[n]]; },
-            [&](int64_t n) { return 1.0 + 4.0 / (1.0 + std::sqrt(grid.clearance_sq(n))); });
+        std::vector<int64_t> centre(regions.count, -1);
+        std::vector<double> centre_key(regions.count, -1.0);
+        for (int64_t k = 0; k < grid.cell_count(); ++k) {
+          const int reg = regions.of_cell[k];
+          if (reg < 0 || !chosen[reg]) continue;
+          const auto x = grid.coords(k);
+          double off = 0;
+          for (int a = 0; a < grid.dims(); ++a) off += std::pow(x[a] - regions.centroid[reg][a], 2);
+          const double key = grid.clearance_sq(k) * 1e6 - off;  // clearance first, then nearness
+          if (key > centre_key[reg]) {
+            centre_key[reg] = key;
+            centre[reg] = k;
+          }
+        }
+        std::vector<int64_t> waypoints{s};
+        for (size_t i = 1; i + 1 < seq.size(); ++i) waypoints.push_back(centre[seq[i]]);
+        waypoints.push_back(g);
+        auto inside = [&](int64_t n) { return regions.of_cell[n] >= 0 && chosen[regions.of_cell[n]]; };
+        auto cost = [&](int64_t n) { return 1.0 + 4.0 / (1.0 + std::sqrt(grid.clearance_sq(n))); };
+        cells = {s};
+        for (size_t i = 1; i < waypoints.size(); ++i) {
+          const std::vector<int64_t> leg = cell_astar(grid, waypoints[i - 1], waypoints[i], false, inside, cost);
+          if (leg.empty()) {
+            cells.clear();
+            break;
+          }
+          cells.insert(cells.end(), leg.begin() + 1, leg.end());
+        }
         result.region_sequence = seq;
       }
     }
