@@ -47,9 +47,17 @@ target_link_libraries(anthroplan_scene PUBLIC anthroplan_collision PRIVATE yaml-
 add_library(anthroplan_cspace lib/cspace/cspace_grid.cpp lib/cspace/group_search.cpp)
 target_link_libraries(anthroplan_cspace PUBLIC anthroplan_core PRIVATE Threads::Threads)
 
+# planner: grouping scheme, sequential and control algorithms, parameter chain, playback, backtracking.
+add_library(anthroplan_planner lib/planner/grouping.cpp lib/planner/planner.cpp)
+target_link_libraries(anthroplan_planner PUBLIC anthroplan_scene anthroplan_cspace)
+
+# io: result records.
+add_library(anthroplan_io lib/io/result_record.cpp)
+target_link_libraries(anthroplan_io PUBLIC anthroplan_planner)
+
 # cli: the anthroplan command.
-add_executable(anthroplan lib/cli/main.cpp lib/cli/check_command.cpp)
-target_link_libraries(anthroplan PRIVATE anthroplan_scene)
+add_executable(anthroplan lib/cli/main.cpp lib/cli/problem_options.cpp lib/cli/check_command.cpp lib/cli/plan_command.cpp)
+target_link_libraries(anthroplan PRIVATE anthroplan_io)
 
 # The MotionBenchMaker problems ship as one archive; unpacked into the build tree for tests and benchmarks.
 set(ANTHROPLAN_MBM_DIR ${CMAKE_BINARY_DIR}/mbm)

@@ -8,7 +8,7 @@
 
 #include "collision/collision_world.h"
 #include "core/error.h"
-#include "scene/problem.h"
+#include "cli/problem_options.h"
 
 namespace anthroplan::cli {
 
@@ -25,35 +25,19 @@ const char* kHelp =
     "Exit status: 0 start and goal valid, 1 either invalid, 2 bad input.\n";
 
 struct Options {
-  std::string problem, urdf, srdf, scene, request;
-  std::vector<std::string> package_paths;
+  ProblemOptions problem;
   bool brief = false;
 };
 
 Options parse(const std::vector<std::string>& args) {
   Options o;
   for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& into) {
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      into = args[++i];
-    };
-    if (a == "--urdf") value(o.urdf);
-    else if (a == "--srdf") value(o.srdf);
-    else if (a == "--scene") value(o.scene);
-    else if (a == "--request") value(o.request);
-    else if (a == "--package-path") { std::string p; value(p); o.package_paths.push_back(p); }
-    else if (a == "--brief") o.brief = true;
-    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option '" + a + "'");
-    else if (o.problem.empty()) o.problem = a;
-    else throw std::invalid_argument("unexpected argument '" + a + "'");
+    if (o.problem.consume(args, i)) continue;
+    if (args[i] == "--brief") o.brief = true;
+    else if (!args[i].empty() && args[i][0] == '-') throw std::invalid_argument("unknown option '" + args[i] + "'");
+    else throw std::invalid_argument("unexpected argument '" + args[i] + "'");
   }
-  if (o.problem.empty() == o.urdf.empty())
-    throw std::invalid_argument("give either PROBLEM.yaml or --urdf/--scene/--request");
-  if (!o.urdf.empty() && (o.scene.empty() || o.request.empty()))
-    throw std::invalid_argument("--urdf needs --scene and --request");
-  if (!o.problem.empty() && (!o.srdf.empty() || !o.scene.empty() || !o.request.empty()))
-    throw std::invalid_argument("--srdf/--scene/--request go with --urdf, not with a problem file");
+  o.problem.validate();
   return o;
 }
 
@@ -116,16 +100,7 @@ int check_command(const std::vector<std::string>& args) {
     }
   try {
     const Options o = parse(args);
-    Problem p;
-    if (!o.problem.empty()) {
-      p = load_problem(o.problem, o.package_paths);
-    } else {
-      FigureSource fs;
-      fs.urdf_path = o.urdf;
-      fs.srdf_path = o.srdf;
-      fs.package_paths = o.package_paths;
-      p = assemble_problem(fs, o.scene, o.request);
-    }
+    const Problem p = o.problem.load();
     for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
     const Figure& figure = *p.figure;
     const CollisionWorld world(figure, p.scene.environment, p.scene.allowed);

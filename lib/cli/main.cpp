@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/check_command.h"
+#include "cli/plan_command.h"
 
 namespace {
 
@@ -13,7 +14,8 @@ void usage(std::ostream& out) {
          "commands:\n"
          "  check PROBLEM.yaml                      is the problem's start and goal valid?\n"
          "  check --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml\n"
-         "                                          the same for a published problem set\n\n"
+         "                                          the same for a published problem set\n"
+         "  plan PROBLEM.yaml -o RESULT.json        plan with the Cspace-group planner, write the result record\n\n"
          "Run 'anthroplan <command> --help' for a command's options.\n"
          "Exit status: 0 success, 1 a negative answer (invalid start/goal), 2 bad input.\n";
 }
@@ -32,6 +34,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "check") return anthroplan::cli::check_command(args);
+  if (command == "plan") return anthroplan::cli::plan_command(args);
   std::cerr << "anthroplan: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 2;

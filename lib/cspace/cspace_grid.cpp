@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <exception>
 #include <thread>
 
 namespace anthroplan {
@@ -34,7 +35,19 @@ int64_t CspaceGrid::index(const std::vector<int>& c) const {
   return i;
 }
 
+void CspaceGrid::pin(const std::vector<double>& point) {
+  const int64_t cell = cell_of(point);
+  for (auto& [c, p] : pins_)
+    if (c == cell) {
+      p = point;
+      return;
+    }
+  pins_.emplace_back(cell, point);
+}
+
 std::vector<double> CspaceGrid::centre(int64_t cell) const {
+  for (const auto& [c, p] : pins_)
+    if (c == cell) return p;
   const std::vector<int> c = coords(cell);
   std::vector<double> p(dims());
   for (int a = 0; a < dims(); ++a)
@@ -55,17 +68,24 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<int64_t> done(threads, 0);
   // Cells are independent: thread k takes cells k, k + threads, ... The map does not depend on `threads`.
+  std::vector<std::exception_ptr> failure(threads);
   auto work = [&](int k) {
-    for (int64_t c = k; c < count_; c += threads) {
-      if (state_[c] != 0) continue;
-      state_[c] = test(centre(c)) ? 2 : 1;
-      ++done[k];
+    try {
+      for (int64_t c = k; c < count_; c += threads) {
+        if (state_[c] != 0) continue;
+        state_[c] = test(centre(c)) ? 2 : 1;
+        ++done[k];
+      }
+    } catch (...) {
+      failure[k] = std::current_exception();
     }
   };
   std::vector<std::thread> pool;
   for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
   work(0);
   for (auto& t : pool) t.join();
+  for (const auto& f : failure)
+    if (f) std::rethrow_exception(f);
   int64_t n = 0;
   for (int64_t d : done) n += d;
   classified_ += n;

@@ -29,8 +29,11 @@ class CspaceGrid {
   /// Coordinates (cell indices) of a cell, and back. Axis 0 varies slowest; the last axis fastest.
   std::vector<int> coords(int64_t cell) const;
   int64_t index(const std::vector<int>& coords) const;
-  /// The Cspace point at a cell's centre.
+  /// The point that represents a cell: its centre, or the point pinned to it.
   std::vector<double> centre(int64_t cell) const;
+  /// Makes `point` represent its cell (classification and paths use it instead of the centre): the start
+  /// and goal of a search, which are known and need not lie on a cell centre. @pre nothing classified yet.
+  void pin(const std::vector<double>& point);
   /// The cell holding a Cspace point (clamped into the grid).
   int64_t cell_of(const std::vector<double>& point) const;
 
@@ -58,6 +61,7 @@ class CspaceGrid {
   std::vector<uint8_t> state_;
   int64_t classified_ = 0;
   std::vector<double> edt_sq_;
+  std::vector<std::pair<int64_t, std::vector<double>>> pins_;
 };
 
 }  // namespace anthroplan

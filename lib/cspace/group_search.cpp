@@ -260,12 +260,15 @@ std::vector<int> region_astar(const Regions& r, int from, int to) {
 /// Cell centres of a cell path, with the exact start and goal at its ends and straight runs collapsed.
 std::vector<std::vector<double>> to_points(const CspaceGrid& grid, const std::vector<int64_t>& cells,
                                            const std::vector<double>& start, const std::vector<double>& goal) {
-  std::vector<std::vector<double>> pts{start};
+  // The start and goal cells are pinned to the start and goal themselves.
+  std::vector<std::vector<double>> pts;
   for (size_t i = 0; i < cells.size(); ++i) {
     if (i > 0 && i + 1 < cells.size() && cells[i] - cells[i - 1] == cells[i + 1] - cells[i]) continue;
     pts.push_back(grid.centre(cells[i]));
   }
-  pts.push_back(goal);
+  if (pts.size() < 2) pts.resize(2);
+  pts.front() = start;
+  pts.back() = goal;
   return pts;
 }
 
@@ -278,6 +281,8 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
                     settings.search == GroupSearchSettings::Search::cells;
   const bool temporal = settings.temporal && grid.dims() > 1;
   const int64_t s = grid.cell_of(start), g = grid.cell_of(goal);
+  grid.pin(start);
+  grid.pin(goal);
   if (!lazy) {
     grid.classify_all(forbidden, settings.threads);
     grid.compute_distance_transform();

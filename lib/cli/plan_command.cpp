@@ -1,0 +1,141 @@
+#include "cli/plan_command.h"
+
+#include <unistd.h>
+
+#include <iostream>
+#include <sstream>
+
+#include "cli/problem_options.h"
+#include "core/error.h"
+#include "io/result_record.h"
+#include "planner/planner.h"
+
+namespace anthroplan::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: anthroplan plan PROBLEM.yaml -o RESULT.json [options]\n"
+    "       anthroplan plan --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml -o RESULT.json [options]\n\n"
+    "Plans with the Cspace-group planner and writes the result record (FORMATS.md).\n"
+    "Options:\n"
+    "  -o, --output FILE          result record (JSON); required\n"
+    "  --joints-per-group N       1, 2 or 3 (default 2)\n"
+    "  --resolution N             cells per axis of every group grid (default 32)\n"
+    "  --clearance N              the clearance variable, in cells (default 2; relaxed when needed)\n"
+    "  --parameter P              nontemporal (default) or temporal\n"
+    "  --search S                 regions (default: region graph A*) or cells (cell A*)\n"
+    "  --evaluation E             eager (default: full slices) or lazy (cells the search reaches; with --search cells)\n"
+    "  --branch-order A,B,...     default right_arm,left_arm,head,right_leg,left_leg\n"
+    "  --backtracks N             backtracking budget (default 12)\n"
+    "  --certify-step X           certification step, rad (default 0.01)\n"
+    "  --threads N                threads for eager classification (default 0: all cores)\n"
+    "  --time-limit S             seconds (default 60)\n"
+    "  --seed N                   recorded in the result (the planner is deterministic)\n"
+    "  --package-path DIR         where package:// meshes are looked up (repeatable)\n"
+    "  --quiet                    no progress lines\n";
+
+int to_int(const std::string& opt, const std::string& v) {
+  size_t pos = 0;
+  int x = 0;
+  try {
+    x = std::stoi(v, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (pos != v.size() || v.empty()) throw std::invalid_argument(opt + " expects an integer, got '" + v + "'");
+  return x;
+}
+
+double to_double(const std::string& opt, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw std::invalid_argument(opt + " expects a number, got '" + v + "'");
+  return x;
+}
+
+}  // namespace
+
+int plan_command(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << kHelp;
+      return 0;
+    }
+  try {
+    ProblemOptions po;
+    PlannerSettings settings;
+    std::string output;
+    bool quiet = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+      if (po.consume(args, i)) continue;
+      const std::string& a = args[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
+        return args[++i];
+      };
+      if (a == "-o" || a == "--output") output = value();
+      else if (a == "--joints-per-group") {
+        settings.grouping.joints_per_group = to_int(a, value());
+        if (settings.grouping.joints_per_group < 1 || settings.grouping.joints_per_group > 3)
+          throw std::invalid_argument("--joints-per-group must be 1, 2 or 3");
+      } else if (a == "--resolution") {
+        settings.resolution = to_int(a, value());
+        if (settings.resolution < 2 || settings.resolution > 512) throw std::invalid_argument("--resolution must be in 2..512");
+      } else if (a == "--clearance") {
+        settings.search.clearance_cells = to_int(a, value());
+        if (settings.search.clearance_cells < 0) throw std::invalid_argument("--clearance must be >= 0");
+      } else if (a == "--parameter") {
+        const std::string v = value();
+        if (v != "temporal" && v != "nontemporal") throw std::invalid_argument("--parameter expects temporal or nontemporal");
+        settings.search.temporal = v == "temporal";
+      } else if (a == "--search") {
+        const std::string v = value();
+        if (v != "regions" && v != "cells") throw std::invalid_argument("--search expects regions or cells");
+        settings.search.search = v == "regions" ? GroupSearchSettings::Search::regions : GroupSearchSettings::Search::cells;
+      } else if (a == "--evaluation") {
+        const std::string v = value();
+        if (v != "eager" && v != "lazy") throw std::invalid_argument("--evaluation expects eager or lazy");
+        settings.search.evaluation = v == "eager" ? GroupSearchSettings::Evaluation::eager : GroupSearchSettings::Evaluation::lazy;
+      } else if (a == "--branch-order") {
+        settings.grouping.branch_order.clear();
+        std::istringstream in(value());
+        std::string b;
+        while (std::getline(in, b, ',')) {
+          if (b != "right_arm" && b != "left_arm" && b != "head" && b != "right_leg" && b != "left_leg")
+            throw std::invalid_argument("--branch-order: unknown branch '" + b + "' (right_arm, left_arm, head, right_leg, left_leg)");
+          settings.grouping.branch_order.push_back(b);
+        }
+      } else if (a == "--backtracks") settings.backtrack_budget = to_int(a, value());
+      else if (a == "--certify-step") {
+        settings.certify_step = to_double(a, value());
+        if (!(settings.certify_step > 0)) throw std::invalid_argument("--certify-step must be positive");
+      } else if (a == "--threads") settings.search.threads = to_int(a, value());
+      else if (a == "--time-limit") settings.time_limit_s = to_double(a, value());
+      else if (a == "--seed") settings.seed = static_cast<uint64_t>(to_int(a, value()));
+      else if (a == "--quiet") quiet = true;
+      else throw std::invalid_argument("unknown option '" + a + "'");
+    }
+    po.validate();
+    if (output.empty()) throw std::invalid_argument("-o RESULT.json is required");
+    const Problem problem = po.load();
+    for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
+    if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
+    const PlanResult result = plan(problem, settings);
+    write_file_atomically(output, result_record_json(problem, po.label(), settings, result));
+    if (!quiet)
+      std::cout << problem.name << ": " << result.status << (result.certified ? " (certified)" : "") << " in "
+                << result.time_total_s << " s, " << result.trajectory.size() << " points, " << result.backtracks
+                << " backtracks" << (result.failure_reason.empty() ? "" : "; " + result.failure_reason) << "\n";
+    return result.status == "solved" && result.certified ? 0 : 1;
+  } catch (const InputError& e) {
+    std::cerr << "anthroplan plan: " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "anthroplan plan: " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "anthroplan plan: " << e.what() << "\n";
+  }
+  return 2;
+}
+
+}  // namespace anthroplan::cli

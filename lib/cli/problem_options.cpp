@@ -1,0 +1,42 @@
+#include "cli/problem_options.h"
+
+#include <stdexcept>
+
+namespace anthroplan::cli {
+
+bool ProblemOptions::consume(const std::vector<std::string>& args, size_t& i) {
+  const std::string& a = args[i];
+  auto value = [&](std::string& into) {
+    if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
+    into = args[++i];
+  };
+  if (a == "--urdf") value(urdf);
+  else if (a == "--srdf") value(srdf);
+  else if (a == "--scene") value(scene);
+  else if (a == "--request") value(request);
+  else if (a == "--package-path") {
+    std::string p;
+    value(p);
+    package_paths.push_back(p);
+  } else if (!a.empty() && a[0] != '-' && problem.empty()) problem = a;
+  else return false;
+  return true;
+}
+
+void ProblemOptions::validate() const {
+  if (problem.empty() == urdf.empty()) throw std::invalid_argument("give either PROBLEM.yaml or --urdf/--scene/--request");
+  if (!urdf.empty() && (scene.empty() || request.empty())) throw std::invalid_argument("--urdf needs --scene and --request");
+  if (!problem.empty() && (!srdf.empty() || !scene.empty() || !request.empty()))
+    throw std::invalid_argument("--srdf/--scene/--request go with --urdf, not with a problem file");
+}
+
+Problem ProblemOptions::load() const {
+  if (!problem.empty()) return load_problem(problem, package_paths);
+  FigureSource fs;
+  fs.urdf_path = urdf;
+  fs.srdf_path = srdf;
+  fs.package_paths = package_paths;
+  return assemble_problem(fs, scene, request);
+}
+
+}  // namespace anthroplan::cli

@@ -1,0 +1,191 @@
+#include "io/result_record.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace anthroplan {
+
+namespace {
+
+/// A minimal JSON writer: values appended in order, commas and nesting handled.
+class Json {
+ public:
+  Json& begin_object() { value_prefix(); out_ << '{'; first_.push_back(true); return *this; }
+  Json& end_object() { out_ << '}'; first_.pop_back(); return *this; }
+  Json& begin_array() { value_prefix(); out_ << '['; first_.push_back(true); return *this; }
+  Json& end_array() { out_ << ']'; first_.pop_back(); return *this; }
+  Json& key(const std::string& k) {
+    comma();
+    string_literal(k);
+    out_ << ':';
+    after_key_ = true;
+    return *this;
+  }
+  Json& value(const std::string& s) { value_prefix(); string_literal(s); return *this; }
+  Json& value(const char* s) { return value(std::string(s)); }
+  Json& value(double v) {
+    value_prefix();
+    if (!std::isfinite(v)) { out_ << "null"; return *this; }
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    out_ << buf;
+    return *this;
+  }
+  Json& value(int64_t v) { value_prefix(); out_ << v; return *this; }
+  Json& value(int v) { return value(static_cast<int64_t>(v)); }
+  Json& value(uint64_t v) { value_prefix(); out_ << v; return *this; }
+  Json& value(bool v) { value_prefix(); out_ << (v ? "true" : "false"); return *this; }
+  Json& null() { value_prefix(); out_ << "null"; return *this; }
+  std::string str() const { return out_.str(); }
+
+ private:
+  void comma() {
+    if (!first_.empty()) {
+      if (!first_.back()) out_ << ',';
+      first_.back() = false;
+    }
+  }
+  void value_prefix() {
+    if (after_key_) after_key_ = false;
+    else comma();
+  }
+  void string_literal(const std::string& s) {
+    out_ << '"';
+    for (unsigned char c : s) {
+      if (c == '"' || c == '\\') out_ << '\\' << c;
+      else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); out_ << b; }
+      else out_ << c;
+    }
+    out_ << '"';
+  }
+  std::ostringstream out_;
+  std::vector<bool> first_;
+  bool after_key_ = false;
+};
+
+const char* search_name(GroupSearchSettings::Search s) { return s == GroupSearchSettings::Search::regions ? "regions" : "cells"; }
+const char* evaluation_name(GroupSearchSettings::Evaluation e) { return e == GroupSearchSettings::Evaluation::eager ? "eager" : "lazy"; }
+
+}  // namespace
+
+std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
+                               const PlanResult& r) {
+  const Figure& f = *problem.figure;
+  Json j;
+  j.begin_object();
+  j.key("format").value("anthroplan-result/1");
+  j.key("problem").value(problem_label);
+  j.key("planner").value("cgroups");
+  j.key("settings").begin_object();
+  j.key("joints_per_group").value(settings.grouping.joints_per_group);
+  j.key("resolution").value(settings.resolution);
+  j.key("clearance_cells").value(settings.search.clearance_cells);
+  j.key("parameter").value(settings.search.temporal ? "temporal" : "nontemporal");
+  j.key("search").value(search_name(settings.search.search));
+  j.key("evaluation").value(evaluation_name(settings.search.evaluation));
+  j.key("branch_order").begin_array();
+  for (const auto& b : settings.grouping.branch_order) j.value(b);
+  j.end_array();
+  j.key("backtrack_budget").value(settings.backtrack_budget);
+  j.key("playback_step").value(settings.playback_step);
+  j.key("certify_step").value(settings.certify_step);
+  j.key("time_limit_s").value(settings.time_limit_s);
+  j.end_object();
+  j.key("seed").value(settings.seed);
+  j.key("status").value(r.status);
+  j.key("failure");
+  if (r.status == "solved") j.null();
+  else {
+    j.begin_object();
+    j.key("group").value(r.failure_group);
+    j.key("reason").value(r.failure_reason.empty() ? r.status : r.failure_reason);
+    j.end_object();
+  }
+  j.key("times_s").begin_object();
+  j.key("total").value(r.time_total_s);
+  j.key("cspace").value(r.time_cspace_s);
+  j.key("search").value(0.0);
+  j.key("smoothing").value(0.0);
+  j.key("certify").value(r.time_certify_s);
+  j.end_object();
+  j.key("counts").begin_object();
+  j.key("collision_checks").value(r.collision_checks);
+  j.key("cells").value(r.cells);
+  j.key("regions").value(r.regions);
+  j.key("backtracks").value(r.backtracks);
+  j.end_object();
+  j.key("metrics").begin_object();
+  j.key("length_rad").value(r.length);
+  j.key("min_clearance_m").value(r.min_clearance_m);
+  j.key("mean_clearance_m").value(r.mean_clearance_m);
+  j.key("jerk").null();
+  j.key("certified").value(r.certified);
+  j.key("certified_max_step_rad").value(r.certified_max_step);
+  j.end_object();
+  j.key("joint_trajectory").begin_object();
+  j.key("joint_names").begin_array();
+  for (const auto& n : f.dof_names()) j.value(n);
+  j.end_array();
+  j.key("points").begin_array();
+  for (size_t i = 0; i < r.trajectory.size(); ++i) {
+    j.begin_object();
+    j.key("positions").begin_array();
+    for (int d = 0; d < f.dof_count(); ++d) j.value(r.trajectory[i][d]);
+    j.end_array();
+    j.key("time_from_start").value(static_cast<double>(i));
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  j.key("groups").begin_array();
+  for (const auto& g : r.groups) {
+    j.begin_object();
+    j.key("joints").begin_array();
+    if (g.spec.has_parameter) j.value("t");
+    for (int d : g.spec.dofs) j.value(f.dof_names()[d]);
+    j.end_array();
+    j.key("branch").value(g.spec.branch);
+    j.key("resolution").begin_array();
+    for (int c : g.resolution) j.value(c);
+    j.end_array();
+    j.key("free_fraction").value(g.free_fraction);
+    j.key("clearance_cells_used").value(g.clearance_cells_used);
+    j.key("regions").value(g.regions);
+    j.key("cells_classified").value(g.cells_classified);
+    j.key("path").begin_array();
+    for (const auto& p : g.path) {
+      j.begin_array();
+      for (double v : p) j.value(v);
+      j.end_array();
+    }
+    j.end_array();
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+  return j.str() + "\n";
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  if (target.has_parent_path() && !std::filesystem::exists(target.parent_path()))
+    std::filesystem::create_directories(target.parent_path());
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    out << text;
+    if (!out.flush()) {
+      std::filesystem::remove(tmp);
+      throw std::runtime_error("cannot write " + path);
+    }
+  }
+  std::filesystem::rename(tmp, target);
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,17 @@
+#pragma once
+/// The result record of FORMATS.md ("anthroplan-result/1"), written as JSON.
+#include <string>
+
+#include "planner/planner.h"
+
+namespace anthroplan {
+
+/// The record for one planning run. `problem_label` is what the record names as the problem (its path).
+std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
+                               const PlanResult& result);
+
+/// Writes `text` to `path` atomically (a temporary file renamed into place): never a half-written file.
+/// @throws std::runtime_error when the file cannot be written.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace anthroplan

@@ -1,0 +1,287 @@
+#include "planner/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace anthroplan {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A group's path normalized by arc length (in axis-range units): its parameter t in [0, 1].
+struct ParameterizedPath {
+  std::vector<std::vector<double>> points;
+  std::vector<double> s;  // cumulative normalized length in [0, 1]
+
+  ParameterizedPath(std::vector<std::vector<double>> pts, const std::vector<GridAxis>& axes) : points(std::move(pts)) {
+    s.assign(points.size(), 0.0);
+    for (size_t i = 1; i < points.size(); ++i) {
+      double d = 0;
+      for (size_t a = 0; a < axes.size(); ++a) d += std::pow((points[i][a] - points[i - 1][a]) / (axes[a].hi - axes[a].lo), 2);
+      s[i] = s[i - 1] + std::sqrt(d);
+    }
+    const double total = s.back();
+    for (double& v : s) v = total > 0 ? v / total : 0.0;
+  }
+
+  std::vector<double> at(double t) const {
+    if (points.size() == 1 || t <= 0 || s.back() <= 0) return points.front();  // a path that does not move
+    if (t >= 1) return points.back();
+    const size_t i = std::min<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin(), points.size() - 1);
+    const double span = s[i] - s[i - 1];
+    const double u = span > 0 ? (t - s[i - 1]) / span : 0.0;
+    std::vector<double> p(points[i].size());
+    for (size_t a = 0; a < p.size(); ++a) p[a] = points[i - 1][a] + u * (points[i][a] - points[i - 1][a]);
+    return p;
+  }
+};
+
+class Planner {
+ public:
+  Planner(const Problem& problem, const PlannerSettings& settings)
+      : problem_(problem), figure_(*problem.figure), settings_(settings),
+        world_(figure_, problem.scene.environment, problem.scene.allowed),
+        groups_(derive_groups(figure_, settings.grouping)) {}
+
+  PlanResult run() {
+    const auto t0 = Clock::now();
+    PlanResult r;
+    FigureState state;
+    forward_kinematics(figure_, problem_.start, state);
+    if (world_.in_collision_exact(state, world_.full_query())) r.status = "start_in_collision";
+    forward_kinematics(figure_, problem_.goal, state);
+    if (r.status == "no_path" && world_.in_collision_exact(state, world_.full_query())) r.status = "goal_in_collision";
+    if (r.status != "no_path") {
+      r.time_total_s = seconds_since(t0);
+      return r;
+    }
+    check_ungrouped_joints();
+    // Certification failures re-plan with more clearance, twice at most.
+    GroupSearchSettings search = settings_.search;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      r = PlanResult{};
+      plan_groups(search, r, t0);
+      if (r.status != "solved") break;
+      certify(r);
+      if (r.certified) break;
+      r.status = "no_path";
+      r.failure_reason = "trajectory failed certification at " + std::to_string(settings_.certify_step);
+      search.clearance_cells += 2;
+      if (settings_.progress) settings_.progress("certification failed; re-planning with clearance " + std::to_string(search.clearance_cells));
+    }
+    if (r.status == "solved") measure(r);
+    r.collision_checks = world_.checks();
+    r.time_total_s = seconds_since(t0);
+    return r;
+  }
+
+ private:
+  void check_ungrouped_joints() const {
+    std::vector<char> grouped(figure_.dof_count(), 0);
+    for (const auto& g : groups_)
+      for (int d : g.dofs) grouped[d] = 1;
+    for (int d = 0; d < figure_.dof_count(); ++d)
+      if (!grouped[d] && std::abs(problem_.start[d] - problem_.goal[d]) > 1e-12)
+        throw std::invalid_argument("joint '" + figure_.dof_names()[d] + "' is in no group but its start and goal differ");
+  }
+
+  std::vector<GridAxis> axes_of(const GroupSpec& g) const {
+    std::vector<GridAxis> axes;
+    if (g.has_parameter) axes.push_back({0.0, 1.0, settings_.resolution});
+    for (int d : g.dofs) {
+      const double lo = figure_.lower(d), hi = figure_.upper(d);
+      axes.push_back({lo, hi > lo ? hi : lo + 1e-9, settings_.resolution});
+    }
+    return axes;
+  }
+
+  /// Writes into q the DOFs of groups 0..k at parameter t of group k.
+  void playback(int k, double t, Eigen::VectorXd& q) const {
+    for (; k >= 0; --k) {
+      const std::vector<double> p = paths_[k].at(t);
+      const GroupSpec& g = groups_[k];
+      const int off = g.has_parameter ? 1 : 0;
+      for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
+      if (!g.has_parameter) break;
+      t = p[0];
+    }
+  }
+
+  CollisionQuery query_for(int k) const {
+    std::vector<int> group_of_link(figure_.links().size(), -1);  // -1: fixed to the world
+    for (size_t g = 0; g < groups_.size(); ++g)
+      for (int l : groups_[g].links) group_of_link[l] = static_cast<int>(g);
+    std::vector<std::pair<int, int>> pairs;
+    for (auto [a, b] : world_.full_query().self_pairs()) {
+      const int ga = group_of_link[a], gb = group_of_link[b];
+      if ((ga == k && gb <= k) || (gb == k && ga <= k)) pairs.emplace_back(a, b);
+    }
+    return world_.make_query(groups_[k].links, pairs);
+  }
+
+  void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
+    const int n = static_cast<int>(groups_.size());
+    paths_.clear();
+    r.groups.clear();
+    std::vector<int> variant(n, 0);
+    constexpr int kVariants = 4;
+    int k = 0;
+    while (k < n) {
+      if (seconds_since(t0) > settings_.time_limit_s) {
+        r.status = "timeout";
+        r.failure_group = k;
+        r.failure_reason = "time limit reached before group " + std::to_string(k);
+        return;
+      }
+      const GroupSpec& g = groups_[k];
+      // Variants for backtracking: as set; more clearance; the other search; no clearance.
+      GroupSearchSettings s = base;
+      if (variant[k] == 1) s.clearance_cells += 2;
+      if (variant[k] == 2) s.search = s.search == GroupSearchSettings::Search::regions ? GroupSearchSettings::Search::cells
+                                                                                        : GroupSearchSettings::Search::regions;
+      if (variant[k] == 3) s.clearance_cells = 0;
+      CspaceGrid grid(axes_of(g));
+      const CollisionQuery query = query_for(k);
+      const Eigen::VectorXd start = problem_.start;
+      auto forbidden = [&](const std::vector<double>& p) {
+        Eigen::VectorXd q = start;
+        const int off = g.has_parameter ? 1 : 0;
+        if (g.has_parameter) playback(k - 1, p[0], q);
+        for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
+        FigureState state;
+        forward_kinematics(figure_, q, state);
+        return world_.in_collision(state, query);
+      };
+      std::vector<double> from, to;
+      if (g.has_parameter) {
+        from.push_back(0.0);
+        to.push_back(1.0);
+      }
+      for (int d : g.dofs) {
+        from.push_back(problem_.start[d]);
+        to.push_back(problem_.goal[d]);
+      }
+      const auto tc = Clock::now();
+      const GroupSearchResult found = search_group(grid, from, to, forbidden, s);
+      r.time_cspace_s += seconds_since(tc);
+      r.cells += grid.classified();
+      if (found.found) {
+        GroupOutcome out;
+        out.spec = g;
+        for (const auto& a : grid.axes()) out.resolution.push_back(a.cells);
+        out.free_fraction = grid.free_fraction();
+        out.path = found.path;
+        out.clearance_cells_used = found.clearance_cells_used;
+        out.regions = found.regions;
+        out.cells_classified = grid.classified();
+        r.regions += found.regions;
+        paths_.erase(paths_.begin() + k, paths_.end());
+        paths_.emplace_back(found.path, grid.axes());
+        r.groups.resize(k);
+        r.groups.push_back(std::move(out));
+        if (settings_.progress) {
+          std::ostringstream line;
+          line << "group " << k << " (" << g.branch << ", " << g.dofs.size() << " joints): path of " << found.path.size()
+               << " points, clearance " << found.clearance_cells_used << " cells, " << grid.classified() << " cells classified";
+          settings_.progress(line.str());
+        }
+        ++k;
+        if (k < n) variant[k] = 0;
+        continue;
+      }
+      // Backtrack: the nearest earlier group with a variant left re-plans; the later ones start over.
+      int back = k - 1;
+      while (back >= 0 && variant[back] + 1 >= kVariants) --back;
+      if (back < 0 || r.backtracks >= settings_.backtrack_budget) {
+        if (variant[k] + 1 < kVariants && r.backtracks < settings_.backtrack_budget) {
+          ++variant[k];
+          ++r.backtracks;
+          continue;
+        }
+        r.status = "no_path";
+        r.failure_group = k;
+        r.failure_reason = found.failure;
+        return;
+      }
+      ++r.backtracks;
+      ++variant[back];
+      for (int j = back + 1; j < n; ++j) variant[j] = 0;
+      if (settings_.progress)
+        settings_.progress("group " + std::to_string(k) + ": " + found.failure + "; backtracking to group " + std::to_string(back));
+      k = back;
+    }
+    // Playback of the whole figure from the last parameter, sampled so that no joint moves more than
+    // playback_step between consecutive points.
+    r.status = "solved";
+    auto at = [&](double t) {
+      Eigen::VectorXd q = problem_.start;
+      playback(n - 1, t, q);
+      return q;
+    };
+    std::vector<double> ts{0.0, 1.0};
+    for (size_t i = 0; i + 1 < ts.size();) {
+      const double max_step = (at(ts[i + 1]) - at(ts[i])).cwiseAbs().maxCoeff();
+      if (max_step > settings_.playback_step && ts[i + 1] - ts[i] > 1e-9) ts.insert(ts.begin() + i + 1, 0.5 * (ts[i] + ts[i + 1]));
+      else ++i;
+    }
+    for (double t : ts) r.trajectory.push_back(at(t));
+    r.trajectory.front() = problem_.start;
+    r.trajectory.back() = problem_.goal;
+  }
+
+  /// Checks every segment at certify_step with the collision world (fast answers equal the exact ones).
+  void certify(PlanResult& r) {
+    const auto tc = Clock::now();
+    FigureState state;
+    r.certified = true;
+    double max_step = 0;
+    for (size_t i = 0; i + 1 < r.trajectory.size() && r.certified; ++i) {
+      const Eigen::VectorXd& a = r.trajectory[i];
+      const Eigen::VectorXd& b = r.trajectory[i + 1];
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / settings_.certify_step)));
+      max_step = std::max(max_step, (b - a).cwiseAbs().maxCoeff() / steps);
+      for (int s = (i == 0 ? 0 : 1); s <= steps; ++s) {
+        forward_kinematics(figure_, a + (b - a) * (static_cast<double>(s) / steps), state);
+        if (world_.in_collision(state, world_.full_query())) {
+          r.certified = false;
+          break;
+        }
+      }
+    }
+    r.certified_max_step = max_step;
+    r.time_certify_s = seconds_since(tc);
+  }
+
+  void measure(PlanResult& r) const {
+    FigureState state;
+    double sum = 0;
+    r.min_clearance_m = 1e300;
+    for (size_t i = 0; i < r.trajectory.size(); ++i) {
+      if (i > 0) r.length += (r.trajectory[i] - r.trajectory[i - 1]).norm();
+      forward_kinematics(figure_, r.trajectory[i], state);
+      double c = 1e300;
+      for (int l : world_.full_query().environment_links()) c = std::min(c, world_.link_clearance(state, l, 2e-3, 300).lower_m);
+      r.min_clearance_m = std::min(r.min_clearance_m, c);
+      sum += c;
+    }
+    r.mean_clearance_m = r.trajectory.empty() ? 0 : sum / r.trajectory.size();
+  }
+
+  const Problem& problem_;
+  const Figure& figure_;
+  PlannerSettings settings_;
+  CollisionWorld world_;
+  std::vector<GroupSpec> groups_;
+  std::vector<ParameterizedPath> paths_;
+};
+
+}  // namespace
+
+PlanResult plan(const Problem& problem, const PlannerSettings& settings) { return Planner(problem, settings).run(); }
+
+}  // namespace anthroplan

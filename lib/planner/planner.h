@@ -1,0 +1,60 @@
+#pragma once
+/// The Cspace-group planner of Ching and Badler: the sequential algorithm along each branch, the control
+/// algorithm over the tree (depth first, each group parameterized by the path of the group planned before
+/// it — the paper's re-parameterization), playback of the whole-body motion from the last parameter,
+/// backtracking, and certification of the result by the collision world.
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "cspace/group_search.h"
+#include "planner/grouping.h"
+#include "scene/problem.h"
+
+namespace anthroplan {
+
+struct PlannerSettings {
+  GroupingSettings grouping;
+  int resolution = 32;               ///< cells per axis of every group grid
+  GroupSearchSettings search;        ///< clearance variable, parameter interpretation, search, evaluation
+  int backtrack_budget = 12;         ///< re-plans of earlier groups allowed after a group finds no path
+  double playback_step = 0.05;       ///< largest joint change (rad, or m for base translations) between points
+  double certify_step = 0.01;        ///< certification step along every segment (same units)
+  double time_limit_s = 60.0;
+  uint64_t seed = 1;                 ///< recorded; the planner itself is deterministic
+  /// Called with one line per planned group (and per backtrack); may be empty.
+  std::function<void(const std::string&)> progress;
+};
+
+struct GroupOutcome {
+  GroupSpec spec;
+  std::vector<int> resolution;
+  double free_fraction = 0.0;
+  std::vector<std::vector<double>> path;  ///< (t, q...) or (q...) for a group without parameter
+  int clearance_cells_used = -1;
+  int regions = 0;
+  int64_t cells_classified = 0;
+};
+
+struct PlanResult {
+  std::string status = "no_path";  ///< solved, no_path, start_in_collision, goal_in_collision, timeout
+  int failure_group = -1;
+  std::string failure_reason;
+  std::vector<Eigen::VectorXd> trajectory;  ///< start first, goal last
+  bool certified = false;
+  double certified_max_step = 0.0;
+  double time_total_s = 0, time_cspace_s = 0, time_certify_s = 0;
+  uint64_t collision_checks = 0;
+  int64_t cells = 0;
+  int regions = 0, backtracks = 0;
+  std::vector<GroupOutcome> groups;
+  double length = 0.0, min_clearance_m = 0.0, mean_clearance_m = 0.0;
+};
+
+/// Plans the problem. Expected failures are results (status and failure); misuse throws
+/// std::invalid_argument (e.g. a joint in no group whose start and goal differ).
+PlanResult plan(const Problem& problem, const PlannerSettings& settings);
+
+}  // namespace anthroplan
