@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# -Wno-restrict: GCC 12 reports false positives in std::string concatenation at -O3 (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-restrict)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

@@ -21,5 +21,6 @@ anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collis
   LIBS anthroplan_scene)
 anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
 anthroplan_test(test_cspace SOURCES cspace/test_group_search.cpp LIBS anthroplan_cspace)
+anthroplan_test(test_planner SOURCES planner/test_planner.cpp LIBS anthroplan_io)
 anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)

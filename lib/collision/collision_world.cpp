@@ -81,7 +81,7 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     for (const auto& m : g.polyhedra_B) {
       const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
       for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
-      if (convex_hull(m.vertices).vertices.size() == m.vertices.size()) {  // convex: its centroid is inside
+      if (m.is_convex()) {  // its centroid is inside
         Vec3 c = Vec3::Zero();
         for (const Vec3& v : m.vertices) c += v;
         g.probes_B.push_back(c / static_cast<double>(m.vertices.size()));
@@ -196,7 +196,8 @@ const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return
 
 // --- exact ------------------------------------------------------------------------------------------------
 
-bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const {
+bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts,
+                                    bool respect_allowed) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   const Vec3 c = transform_point(X_WB, g.bound_B.center);
@@ -204,7 +205,7 @@ bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vec
   int last_obstacle = -1;
   bool hit = false;
   for (const ObstaclePiece& piece : env_->pieces()) {
-    if (link_obstacle_allowed_[link][piece.obstacle]) continue;
+    if (respect_allowed && link_obstacle_allowed_[link][piece.obstacle]) continue;
     if (piece.obstacle == last_obstacle) continue;  // this link already touches this obstacle
     if (box_distance(piece.bounds, c) > g.bound_B.radius) continue;
     if (posed.empty()) posed = g.posed(X_WB);
@@ -362,7 +363,8 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   for (const Sphere& s : g.cover_B.spheres)
     sphere_lower = std::min(sphere_lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
   if (sphere_lower <= 0.0) {
-    if (link_env_exact(state, link, nullptr)) return {sphere_lower - kClearanceSlack_m, 0.0};
+    // Clearance counts every obstacle, allowed ones too (as link_clearance_exact does).
+    if (link_env_exact(state, link, nullptr, false)) return {sphere_lower - kClearanceSlack_m, 0.0};
     sphere_lower = 0.0;
   }
   // The link is free, so its distance to the environment is the least distance of its surface.

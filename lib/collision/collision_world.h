@@ -84,7 +84,8 @@ class CollisionWorld {
   /// "could not prove free" (for measuring the tiers; planners use in_collision).
   bool maybe_in_collision(const FigureState& state, const CollisionQuery& query) const;
 
-  /// Distance between link `link` and the environment, as an interval holding the exact value. Branch and
+  /// Distance between link `link` and the environment (every obstacle, allowed ones too), as an interval
+  /// holding the exact value. Branch and
   /// bound over the link's surface triangles: a triangle's lower bound is the distance from its centroid to
   /// each nearby convex obstacle piece plus the least change of that (convex) distance over the triangle's
   /// vertices (centroid distance minus circumradius for non-convex pieces); its centroid gives an upper
@@ -119,7 +120,8 @@ class CollisionWorld {
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.
   const EnvironmentGeometry& body_field(int body) const;
-  bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts) const;
+  bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts,
+                      bool respect_allowed = true) const;
   bool link_pair_exact(const FigureState& state, int a, int b) const;
   /// The two links' bounding spheres are apart.
   bool bounds_apart(const FigureState& state, int a, int b) const;

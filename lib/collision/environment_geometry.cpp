@@ -12,9 +12,13 @@ namespace anthroplan {
 
 namespace {
 
-/// Embree keeps float copies of the vertices: searches reach this much further than asked so that no
-/// triangle is culled by rounding; every distance reported is recomputed in double.
+/// Embree keeps float copies of the vertices and of the query point: searches reach this much further than
+/// asked (plus 8 float epsilons of the largest coordinate involved) so that no triangle is culled by
+/// rounding; every distance reported is recomputed in double.
 constexpr double kFloatSlack_m = 1e-5;
+double float_slack(const Vec3& p, double scene_extent) {
+  return kFloatSlack_m + 8.0 * std::numeric_limits<float>::epsilon() * std::max(p.cwiseAbs().maxCoeff(), scene_extent);
+}
 /// Field values are floats: subtracted so that the stored value stays a lower bound.
 constexpr double kFieldSlack_m = 1e-6;
 
@@ -26,24 +30,21 @@ bool box_contains(const Aabb& b, const Vec3& p) {
   return (p.array() >= b.lo.array()).all() && (p.array() <= b.hi.array()).all();
 }
 
-/// Outward face planes when the closed mesh is convex (every vertex on the inner side of every face).
-bool convex_planes(const TriangleMesh& m, std::vector<Eigen::Vector4d>& planes) {
-  planes.clear();
-  const double scale = std::max(1e-9, (m.bounds().hi - m.bounds().lo).norm());
+/// Outward face planes (n, d: n·p <= d inside) of a convex mesh.
+std::vector<Eigen::Vector4d> face_planes(const TriangleMesh& m) {
+  std::vector<Eigen::Vector4d> planes;
   for (const auto& t : m.triangles) {
     const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
     const Vec3 n = (b - a).cross(c - a).normalized();
-    const double d = n.dot(a);
-    for (const Vec3& v : m.vertices)
-      if (n.dot(v) - d > 1e-9 * scale) return false;
-    planes.emplace_back(n.x(), n.y(), n.z(), d);
+    planes.emplace_back(n.x(), n.y(), n.z(), n.dot(a));
   }
-  return true;
+  return planes;
 }
 
 struct QueryState {
   const std::vector<ObstaclePiece>* pieces;
   const std::vector<int>* geometry_piece;
+  double extent;
   Vec3 p;
   double best_sq;
   Vec3 closest;
@@ -59,7 +60,7 @@ bool closest_point_callback(RTCPointQueryFunctionArguments* args) {
   if (d2 < s->best_sq) {
     s->best_sq = d2;
     s->closest = c;
-    args->query->radius = static_cast<float>(std::sqrt(d2) + kFloatSlack_m);
+    args->query->radius = static_cast<float>(std::sqrt(d2) + float_slack(s->p, s->extent));
     return true;
   }
   return false;
@@ -93,13 +94,15 @@ bool per_piece_callback(RTCPointQueryFunctionArguments* args) {
 }
 
 /// Runs an Embree closest-point query around p, reaching max_m (plus the float slack).
-void point_query(RTCScene scene, const Vec3& p, double max_m, RTCPointQueryFunction callback, void* user) {
+void point_query(RTCScene scene, const Vec3& p, double max_m, double scene_extent, RTCPointQueryFunction callback,
+                 void* user) {
   RTCPointQuery q;
   q.x = static_cast<float>(p.x());
   q.y = static_cast<float>(p.y());
   q.z = static_cast<float>(p.z());
   q.time = 0.f;
-  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity() : static_cast<float>(max_m + kFloatSlack_m);
+  q.radius = max_m >= 1e30 ? std::numeric_limits<float>::infinity()
+                           : static_cast<float>(max_m + float_slack(p, scene_extent));
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(scene, &q, &context, callback, user);
@@ -132,7 +135,8 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
       piece.obstacle = static_cast<int>(o);
       piece.mesh_W = circumscribing_polyhedron(s.shape).transformed(s.X_FS);
       piece.exact = std::make_unique<ExactMesh>(piece.mesh_W);
-      piece.convex = piece.exact->closed() && convex_planes(piece.mesh_W, piece.planes);
+      piece.convex = piece.exact->closed() && piece.mesh_W.is_convex();
+      if (piece.convex) piece.planes = face_planes(piece.mesh_W);
       piece.bounds = piece.mesh_W.bounds();
       bounds_.extend(piece.bounds);
       pieces_.push_back(std::move(piece));
@@ -158,6 +162,7 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
     embree_->geometry_piece[id] = static_cast<int>(i);
   }
   rtcCommitScene(embree_->scene);
+  extent_ = bounds_.empty() ? 0.0 : std::max(bounds_.lo.cwiseAbs().maxCoeff(), bounds_.hi.cwiseAbs().maxCoeff());
 }
 
 EnvironmentGeometry::~EnvironmentGeometry() = default;
@@ -180,8 +185,8 @@ bool EnvironmentGeometry::inside(const Vec3& p) const {
 double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
   const bool in = inside(p);
   if (pieces_.empty()) return std::numeric_limits<double>::infinity();
-  QueryState s{&pieces_, &embree_->geometry_piece, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
-  point_query(embree_->scene, p, max_m, closest_point_callback, &s);
+  QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
+  point_query(embree_->scene, p, max_m, extent_, closest_point_callback, &s);
   if (!std::isfinite(s.best_sq)) return in ? -max_m : std::numeric_limits<double>::infinity();
   if (closest_W) *closest_W = s.closest;
   const double d = std::sqrt(s.best_sq);
@@ -192,7 +197,7 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
   hits.clear();
   if (pieces_.empty()) return;
   PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
-  point_query(embree_->scene, p, max_m, per_piece_callback, &s);
+  point_query(embree_->scene, p, max_m, extent_, per_piece_callback, &s);
   // Keep only pieces truly within max_m; decide inside-ness for those.
   size_t kept = 0;
   for (auto& h : hits) {
@@ -271,7 +276,9 @@ double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
   Vec3 node;
   const float* v = nearest_node(p, node);
   if (!v) return std::numeric_limits<double>::infinity();
-  // Stored values are (clamped value - slack) rounded to float; clamping only raises a value.
+  // Stored values are (clamped value - slack) rounded to float. Clamping raises values below -cap (still an
+  // upper bound) and lowers those above +cap (no longer one): saturated nodes bound nothing from above.
+  if (*v >= settings_.cap_m - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
   return *v + 2 * kFieldSlack_m + (p - node).norm();
 }
 

@@ -60,13 +60,13 @@ class EnvironmentGeometry {
   };
   void nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const;
 
-  /// A lower bound of signed_distance(p), O(1) from the distance field (built on first call): the value at
-  /// the nearest node minus the distance to that node (the signed distance is 1-Lipschitz). Beyond the
-  /// grid, the distance to the obstacles' bounding box.
+  /// A lower bound of min(signed_distance(p), cap) that is also <= 0 inside obstacles, O(1) from the distance
+  /// field (built on first call): the value at the nearest node minus the distance to that node (the signed
+  /// distance is 1-Lipschitz). Beyond the grid, the distance to the obstacles' bounding box.
   double distance_lower_bound(const Vec3& p) const;
 
   /// An upper bound of signed_distance(p) from the field: the nearest node's value plus the distance to it;
-  /// +infinity beyond the grid. A negative answer proves p inside an obstacle.
+  /// +infinity beyond the grid and at saturated nodes. A negative answer proves p inside an obstacle.
   double distance_upper_bound(const Vec3& p) const;
 
   /// Node spacing of the field (builds it).
@@ -81,6 +81,7 @@ class EnvironmentGeometry {
 
   std::vector<ObstaclePiece> pieces_;
   Aabb bounds_;
+  double extent_ = 0.0;  ///< largest |coordinate| of the obstacles (for float rounding bounds)
   DistanceFieldSettings settings_;
   std::unique_ptr<Embree> embree_;
   mutable std::unique_ptr<Field> field_;

@@ -36,10 +36,6 @@ bool boxes_overlap(const Aabb& a, const Aabb& b) {
   return (a.lo.array() <= b.hi.array()).all() && (b.lo.array() <= a.hi.array()).all();
 }
 
-bool box_inside(const Aabb& inner, const Aabb& outer) {
-  return (inner.lo.array() >= outer.lo.array()).all() && (inner.hi.array() <= outer.hi.array()).all();
-}
-
 Aabb triangle_box(const TriangleMesh& m, const std::array<int, 3>& t) {
   Aabb b;
   for (int k = 0; k < 3; ++k) b.extend(m.vertices[t[k]]);
@@ -127,11 +123,15 @@ bool ExactMesh::intersects(const TriangleMesh& other, bool other_closed) const {
     if (!boxes_overlap(triangle_box(other, t), impl_->bounds)) continue;
     if (impl_->tree->do_intersect(to_triangle(other, t))) return true;
   }
-  // Surfaces apart: one solid may still hold the other whole.
-  if (impl_->closed && contains(other.vertices[0])) return true;
-  if (other_closed && box_inside(impl_->bounds, ob)) {
+  // Surfaces apart: one solid may still hold a whole component of the other.
+  if (impl_->closed)
+    for (const Vec3& p : other.component_representatives())
+      if (contains(p)) return true;
+  if (other_closed && boxes_overlap(impl_->bounds, ob)) {
     const ExactMesh o(other);
-    if (o.closed() && o.contains(impl_->source.vertices[0])) return true;
+    if (o.closed())
+      for (const Vec3& p : impl_->source.component_representatives())
+        if (o.contains(p)) return true;
   }
   return false;
 }
@@ -146,9 +146,10 @@ double ExactMesh::distance(const TriangleMesh& other, bool other_closed) const {
   std::vector<Aabb> other_boxes;
   other_boxes.reserve(other.triangles.size());
   for (const auto& t : other.triangles) other_boxes.push_back(triangle_box(other, t));
+  const Aabb other_bounds = other.bounds();
   for (const auto& s : self.triangles) {
     const Aabb sb = triangle_box(self, s);
-    if (box_squared_distance(sb, other.bounds()) >= best) continue;
+    if (box_squared_distance(sb, other_bounds) >= best) continue;
     const Triangle ts = to_triangle(self, s);
     for (size_t j = 0; j < other.triangles.size(); ++j) {
       if (box_squared_distance(sb, other_boxes[j]) >= best) continue;
@@ -192,8 +193,20 @@ bool meshes_intersect(const TriangleMesh& a, bool a_closed, const TriangleMesh& 
     for (size_t j = 0; j < b.triangles.size(); ++j)
       if (boxes_overlap(sb, b_boxes[j]) && CGAL::do_intersect(ts, to_triangle(b, b.triangles[j]))) return true;
   }
-  if (a_closed && box_inside(bb, ab) && ExactMesh(a).contains(b.vertices[0])) return true;
-  if (b_closed && box_inside(ab, bb) && ExactMesh(b).contains(a.vertices[0])) return true;
+  auto holds = [](const TriangleMesh& solid, const TriangleMesh& other) {
+    const Aabb box = solid.bounds();
+    std::vector<Vec3> candidates;
+    for (const Vec3& p : other.component_representatives())
+      if ((p.array() >= box.lo.array()).all() && (p.array() <= box.hi.array()).all()) candidates.push_back(p);
+    if (candidates.empty()) return false;
+    const ExactMesh s(solid);
+    if (!s.closed()) return false;
+    for (const Vec3& p : candidates)
+      if (s.contains(p)) return true;
+    return false;
+  };
+  if (a_closed && holds(a, b)) return true;
+  if (b_closed && holds(b, a)) return true;
   return false;
 }
 

@@ -40,7 +40,21 @@ class MeshBuilder {
     if ((mesh_.vertices[b] - A).cross(mesh_.vertices[c] - A).squaredNorm() == 0.0) return;
     mesh_.triangles.push_back({a, b, c});
   }
-  TriangleMesh take() { return std::move(mesh_); }
+  /// The mesh, without vertices that no triangle uses.
+  TriangleMesh take() {
+    std::vector<int> remap(mesh_.vertices.size(), -1);
+    TriangleMesh out;
+    for (auto& t : mesh_.triangles)
+      for (int& v : t) {
+        if (remap[v] < 0) {
+          remap[v] = static_cast<int>(out.vertices.size());
+          out.vertices.push_back(mesh_.vertices[v]);
+        }
+        v = remap[v];
+      }
+    out.triangles = std::move(mesh_.triangles);
+    return out;
+  }
 
  private:
   TriangleMesh mesh_;

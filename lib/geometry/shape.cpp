@@ -27,6 +27,49 @@ bool TriangleMesh::is_closed() const {
   return true;
 }
 
+bool TriangleMesh::is_convex() const {
+  if (!is_closed()) return false;
+  const Aabb b = bounds();
+  const double scale = std::max(1e-12, (b.hi - b.lo).norm());
+  double volume6 = 0;  // six times the signed volume (divergence theorem)
+  for (const auto& t : triangles) volume6 += vertices[t[0]].dot(vertices[t[1]].cross(vertices[t[2]]));
+  if (!(volume6 > 1e-9 * scale * scale * scale)) return false;
+  for (const auto& t : triangles) {
+    const Vec3 &a = vertices[t[0]], &b2 = vertices[t[1]], &c = vertices[t[2]];
+    const Vec3 n = (b2 - a).cross(c - a).normalized();
+    const double d = n.dot(a);
+    for (const Vec3& v : vertices)
+      if (n.dot(v) - d > 1e-9 * scale) return false;
+  }
+  return true;
+}
+
+std::vector<Vec3> TriangleMesh::component_representatives() const {
+  std::vector<int> parent(vertices.size());
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> used(vertices.size(), 0);
+  for (const auto& t : triangles) {
+    for (int k = 0; k < 3; ++k) used[t[k]] = 1;
+    parent[find(t[1])] = find(t[0]);
+    parent[find(t[2])] = find(t[0]);
+  }
+  std::vector<Vec3> reps;
+  std::vector<char> seen(vertices.size(), 0);
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    if (!used[i]) continue;
+    const int r = find(static_cast<int>(i));
+    if (!seen[r]) {
+      seen[r] = 1;
+      reps.push_back(vertices[i]);
+    }
+  }
+  return reps;
+}
+
 TriangleMesh TriangleMesh::transformed(const Pose& X_AB) const {
   TriangleMesh out;
   out.triangles = triangles;

@@ -19,6 +19,11 @@ struct TriangleMesh {
   /// True when every edge is shared by exactly two triangles with opposite orientations (a closed,
   /// consistently oriented 2-manifold): only then does the mesh bound a solid.
   bool is_closed() const;
+  /// Closed, of positive volume, and every vertex on the inner side of every face plane (relative
+  /// tolerance 1e-9 of the bounding-box diagonal).
+  bool is_convex() const;
+  /// One vertex of each connected component (triangles sharing vertices), for containment tests.
+  std::vector<Vec3> component_representatives() const;
   /// The mesh with every vertex mapped through X_AB (vertices given in B, returned in A).
   TriangleMesh transformed(const Pose& X_AB) const;
 };

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <functional>
 #include <algorithm>
 #include <map>
@@ -255,7 +256,7 @@ Figure load_figure(const FigureSource& source) {
                                                                "' not found (searched the URDF's directory, its parents and the package paths)");
           const Vec3 scale(m.scale.x, m.scale.y, m.scale.z);
           std::ostringstream key;
-          key << file << "|" << scale.x() << "," << scale.y() << "," << scale.z();
+          key << std::setprecision(17) << file << "|" << scale.x() << "," << scale.y() << "," << scale.z();
           auto it = mesh_cache.find(key.str());
           if (it == mesh_cache.end())
             it = mesh_cache.emplace(key.str(), std::make_shared<const TriangleMesh>(load_mesh(file, scale))).first;
@@ -335,6 +336,10 @@ Figure load_figure(const FigureSource& source) {
               throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name + "' needs a <limit lower upper>");
             J.lower = uj->limits->lower;
             J.upper = uj->limits->upper;
+            if (!(J.lower <= J.upper))
+              throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name + "': lower limit " +
+                                                                  std::to_string(J.lower) + " above upper limit " +
+                                                                  std::to_string(J.upper));
           } else if (uj->type == urdf::Joint::CONTINUOUS) {
             J.type = JointType::continuous;
             J.lower = -M_PI;

@@ -90,12 +90,22 @@ class Planner {
         throw std::invalid_argument("joint '" + figure_.dof_names()[d] + "' is in no group but its start and goal differ");
   }
 
+  /// The group's grid, aligned so that the goal lies on a cell centre: t's centres run from 0 to 1 (both
+  /// ends included), a joint's centres are goal + k h inside its limits, h = range / (resolution - 1).
   std::vector<GridAxis> axes_of(const GroupSpec& g) const {
+    const int n = std::max(2, settings_.resolution);
     std::vector<GridAxis> axes;
-    if (g.has_parameter) axes.push_back({0.0, 1.0, settings_.resolution});
+    if (g.has_parameter) axes.push_back({-0.5 / (n - 1), 1.0 + 0.5 / (n - 1), n});
     for (int d : g.dofs) {
-      const double lo = figure_.lower(d), hi = figure_.upper(d);
-      axes.push_back({lo, hi > lo ? hi : lo + 1e-9, settings_.resolution});
+      const double lo = figure_.lower(d), hi = figure_.upper(d), goal = problem_.goal[d];
+      if (!(hi > lo)) {
+        axes.push_back({lo - 0.5e-9, lo + 0.5e-9, 1});
+        continue;
+      }
+      const double h = (hi - lo) / (n - 1);
+      const int k_lo = static_cast<int>(std::ceil((lo - goal) / h - 1e-9));
+      const int k_hi = static_cast<int>(std::floor((hi - goal) / h + 1e-9));
+      axes.push_back({goal + (k_lo - 0.5) * h, goal + (k_hi + 0.5) * h, k_hi - k_lo + 1});
     }
     return axes;
   }
@@ -112,16 +122,22 @@ class Planner {
     }
   }
 
-  CollisionQuery query_for(int k) const {
+  /// Group k's links (with lookahead: also every later group's) against the environment and against every
+  /// link already planned or fixed to the world.
+  CollisionQuery query_for(int k, bool lookahead) const {
     std::vector<int> group_of_link(figure_.links().size(), -1);  // -1: fixed to the world
     for (size_t g = 0; g < groups_.size(); ++g)
       for (int l : groups_[g].links) group_of_link[l] = static_cast<int>(g);
+    auto moving = [&](int g) { return lookahead ? g >= k : g == k; };
+    std::vector<int> links;
+    for (size_t l = 0; l < group_of_link.size(); ++l)
+      if (group_of_link[l] >= 0 && moving(group_of_link[l])) links.push_back(static_cast<int>(l));
     std::vector<std::pair<int, int>> pairs;
     for (auto [a, b] : world_.full_query().self_pairs()) {
       const int ga = group_of_link[a], gb = group_of_link[b];
-      if ((ga == k && gb <= k) || (gb == k && ga <= k)) pairs.emplace_back(a, b);
+      if ((moving(ga) && (gb <= k || moving(gb))) || (moving(gb) && ga <= k)) pairs.emplace_back(a, b);
     }
-    return world_.make_query(groups_[k].links, pairs);
+    return world_.make_query(links, pairs);
   }
 
   void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
@@ -129,7 +145,7 @@ class Planner {
     paths_.clear();
     r.groups.clear();
     std::vector<int> variant(n, 0);
-    constexpr int kVariants = 4;
+    const int kVariants = settings_.lookahead ? 8 : 4;
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -139,18 +155,29 @@ class Planner {
         return;
       }
       const GroupSpec& g = groups_[k];
-      // Variants for backtracking: as set; more clearance; the other search; no clearance.
+      // Variants for backtracking: as set; more clearance; the other search; no clearance; then, with
+      // lookahead, the same four without it.
+      const bool lookahead = settings_.lookahead && variant[k] < kVariants / 2;
       GroupSearchSettings s = base;
-      if (variant[k] == 1) s.clearance_cells += 2;
-      if (variant[k] == 2) s.search = s.search == GroupSearchSettings::Search::regions ? GroupSearchSettings::Search::cells
-                                                                                        : GroupSearchSettings::Search::regions;
-      if (variant[k] == 3) s.clearance_cells = 0;
+      const int v = variant[k] % 4;
+      if (v == 1) s.clearance_cells += 2;
+      if (v == 2) s.search = s.search == GroupSearchSettings::Search::regions ? GroupSearchSettings::Search::cells
+                                                                             : GroupSearchSettings::Search::regions;
+      if (v == 3) s.clearance_cells = 0;
       CspaceGrid grid(axes_of(g));
-      const CollisionQuery query = query_for(k);
+      const CollisionQuery query = query_for(k, lookahead);
       const Eigen::VectorXd start = problem_.start;
+      std::vector<char> later(figure_.dof_count(), 0);
+      for (size_t j = k + 1; j < groups_.size(); ++j)
+        for (int d : groups_[j].dofs) later[d] = 1;
       auto forbidden = [&](const std::vector<double>& p) {
         Eigen::VectorXd q = start;
         const int off = g.has_parameter ? 1 : 0;
+        if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
+          const double u = g.has_parameter ? std::clamp(p[0], 0.0, 1.0) : 0.0;
+          for (int d = 0; d < figure_.dof_count(); ++d)
+            if (later[d]) q[d] = problem_.start[d] + u * (problem_.goal[d] - problem_.start[d]);
+        }
         if (g.has_parameter) playback(k - 1, p[0], q);
         for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
         FigureState state;
@@ -167,7 +194,14 @@ class Planner {
         to.push_back(problem_.goal[d]);
       }
       const auto tc = Clock::now();
-      const GroupSearchResult found = search_group(grid, from, to, forbidden, s);
+      GroupSearchResult found;
+      if (!g.has_parameter && from == to) {  // the first group does not move: its start is its path
+        found.found = true;
+        found.path = {from, to};
+        found.clearance_cells_used = s.clearance_cells;
+      } else {
+        found = search_group(grid, from, to, forbidden, s);
+      }
       r.time_cspace_s += seconds_since(tc);
       r.cells += grid.classified();
       if (found.found) {

@@ -20,6 +20,10 @@ struct PlannerSettings {
   int resolution = 32;               ///< cells per axis of every group grid
   GroupSearchSettings search;        ///< clearance variable, parameter interpretation, search, evaluation
   int backtrack_budget = 12;         ///< re-plans of earlier groups allowed after a group finds no path
+  /// Beyond the paper: a group also checks the links of the groups after it, their joints on the straight
+  /// line from start to goal at the preceding parameter, so that (say) the wrist's path leaves room for the
+  /// hand. Groups that find no path this way are retried without it (a backtracking variant).
+  bool lookahead = true;
   double playback_step = 0.05;       ///< largest joint change (rad, or m for base translations) between points
   double certify_step = 0.01;        ///< certification step along every segment (same units)
   double time_limit_s = 60.0;

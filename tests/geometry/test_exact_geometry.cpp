@@ -50,6 +50,31 @@ TEST(ExactMesh, ContainsAndSurfaceDistance) {
   EXPECT_NEAR(a.surface_distance(Vec3(1.5, 0, 0)), 1.0, 1e-12);
 }
 
+TEST(ExactMesh, ContainmentIsTestedForEveryShellOfAMesh) {
+  // One closed mesh with two shells; a small box lies wholly inside the second shell only.
+  TriangleMesh two = box_at(Vec3(0.1, 0.1, 0.1), Vec3::Zero());
+  const TriangleMesh second = box_at(Vec3(0.4, 0.4, 0.4), Vec3(2, 0, 0));
+  const int offset = static_cast<int>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), second.vertices.begin(), second.vertices.end());
+  for (auto t : second.triangles) two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  ASSERT_TRUE(two.is_closed());
+  EXPECT_EQ(two.component_representatives().size(), 2u);
+  const TriangleMesh inner = box_at(Vec3(0.05, 0.05, 0.05), Vec3(2.05, 0, 0));
+  EXPECT_TRUE(ExactMesh(two).intersects(inner, true));
+  EXPECT_TRUE(ExactMesh(inner).intersects(two, true));
+  EXPECT_TRUE(meshes_intersect(two, true, inner, true));
+  EXPECT_TRUE(meshes_intersect(inner, true, two, true));
+}
+
+TEST(TriangleMesh, ADoubleSidedSheetIsClosedButNotConvex) {
+  TriangleMesh sheet;
+  sheet.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 1}};
+  EXPECT_TRUE(sheet.is_closed());
+  EXPECT_FALSE(sheet.is_convex());
+  EXPECT_TRUE(box_at(Vec3(1, 2, 3), Vec3::Zero()).is_convex());
+}
+
 TEST(ExactMesh, OpenMeshHasNoInside) {
   TriangleMesh sheet;
   sheet.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};

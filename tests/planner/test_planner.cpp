@@ -1,0 +1,179 @@
+// The Cspace-group planner on constructed trees and on the shipped problems.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "io/result_record.h"
+#include "model/urdf_loader.h"
+#include "planner/planner.h"
+#include "test_support.h"
+
+namespace anthroplan {
+namespace {
+
+using test::TempDir;
+
+/// A random tree of box links: a trunk with `branches` chains of 2-5 revolute joints each, axes and
+/// origins drawn from the seed.
+std::string random_tree_urdf(uint64_t seed, int branches) {
+  Rng rng(seed);
+  std::ostringstream u;
+  u << "<robot name=\"tree\">\n<link name=\"trunk\"><collision><geometry><box size=\"0.2 0.2 0.2\"/></geometry></collision></link>\n";
+  int joint = 0;
+  const char* axes[] = {"1 0 0", "0 1 0", "0 0 1"};
+  for (int b = 0; b < branches; ++b) {
+    std::string parent = "trunk";
+    const int length = 2 + static_cast<int>(rng.uniform(0, 4));
+    for (int k = 0; k < length; ++k, ++joint) {
+      const std::string link = "b" + std::to_string(b) + "_l" + std::to_string(k);
+      u << "<link name=\"" << link << "\"><collision><origin xyz=\"0.1 0 0\"/><geometry><box size=\"0.15 0.04 0.04\"/></geometry></collision></link>\n";
+      u << "<joint name=\"j" << joint << "\" type=\"revolute\"><parent link=\"" << parent << "\"/><child link=\"" << link
+        << "\"/><origin xyz=\"" << (k == 0 ? 0.0 : 0.2) << " " << (k == 0 ? rng.uniform(-0.1, 0.1) : 0.0) << " "
+        << (k == 0 ? rng.uniform(-0.1, 0.1) : 0.0) << "\" rpy=\"0 0 " << (k == 0 ? 2 * M_PI * b / branches : 0.0)
+        << "\"/><axis xyz=\"" << axes[static_cast<int>(rng.uniform(0, 3))] << "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+      parent = link;
+    }
+  }
+  u << "</robot>\n";
+  return u.str();
+}
+
+Problem free_problem(const std::string& urdf, uint64_t seed, BaseSpec base = {}) {
+  Problem p;
+  p.name = "tree";
+  p.figure_source.urdf_path = urdf;
+  p.figure_source.base = base;
+  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
+  Rng rng(seed);
+  p.start = p.figure->neutral_configuration();
+  p.goal = p.start;
+  for (int d = 0; d < p.figure->dof_count(); ++d) p.goal[d] = rng.uniform(0.5 * p.figure->lower(d), 0.5 * p.figure->upper(d));
+  return p;
+}
+
+TEST(Playback, RecoversEveryJointFromTheFinalParameterOnRandomTrees) {
+  TempDir dir;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    for (int jpg : {1, 2, 3}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", joints per group " + std::to_string(jpg));
+      BaseSpec base;
+      if (seed % 2 == 0) {
+        base.type = BaseSpec::Type::planar;
+        base.x_lo = -1; base.x_hi = 1; base.y_lo = -1; base.y_hi = 1;
+      }
+      const Problem p = free_problem(dir.file("tree" + std::to_string(seed) + ".urdf", random_tree_urdf(seed, 1 + seed % 3)), seed, base);
+      PlannerSettings s;
+      s.grouping.joints_per_group = jpg;
+      s.resolution = 12;
+      const PlanResult r = plan(p, s);
+      ASSERT_EQ(r.status, "solved") << r.failure_reason;
+      ASSERT_TRUE(r.certified);
+      // Every joint reaches its goal, starts at its start, stays in its limits, and moves in small steps.
+      EXPECT_LT((r.trajectory.front() - p.start).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-12);
+      for (size_t i = 0; i < r.trajectory.size(); ++i) {
+        EXPECT_TRUE(p.figure->within_limits(r.trajectory[i], 1e-6));
+        if (i > 0) {
+          EXPECT_LE((r.trajectory[i] - r.trajectory[i - 1]).cwiseAbs().maxCoeff(), s.playback_step + 1e-12);
+        }
+      }
+      // Every group's path starts at t = 0 and ends at t = 1 of its predecessor.
+      for (const auto& g : r.groups)
+        if (g.spec.has_parameter) {
+          EXPECT_DOUBLE_EQ(g.path.front()[0], 0.0);
+          EXPECT_DOUBLE_EQ(g.path.back()[0], 1.0);
+        }
+    }
+  }
+}
+
+TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
+  FigureSource fs;
+  fs.urdf_path = test::kData + "/figures/human.urdf";
+  fs.base.type = BaseSpec::Type::planar_z;
+  fs.base.x_lo = -1; fs.base.x_hi = 1; fs.base.y_lo = -1; fs.base.y_hi = 1; fs.base.z_lo = -0.2; fs.base.z_hi = 0;
+  const Figure f = load_figure(fs);
+  const auto groups = derive_groups(f, {});
+  ASSERT_GE(groups.size(), 10u);
+  EXPECT_EQ(groups[0].branch, "base");
+  EXPECT_FALSE(groups[0].has_parameter);
+  EXPECT_EQ(groups[0].dofs.size(), 3u);  // base_x, base_y, base_yaw; base_z joins the spine
+  std::vector<std::string> order;
+  for (const auto& g : groups)
+    if (order.empty() || order.back() != g.branch) order.push_back(g.branch);
+  EXPECT_EQ(order, (std::vector<std::string>{"base", "spine", "right_arm", "left_arm", "head", "right_leg", "left_leg"}));
+  int dofs = 0;
+  for (const auto& g : groups) {
+    dofs += static_cast<int>(g.dofs.size());
+    if (g.branch != "base") {
+      EXPECT_LE(g.dofs.size(), 2u);
+    }
+    EXPECT_TRUE(g.has_parameter || &g == &groups[0]);
+  }
+  EXPECT_EQ(dofs, f.dof_count());
+  GroupingSettings head_first;
+  head_first.branch_order = {"head", "left_arm", "right_arm"};
+  const auto other = derive_groups(f, head_first);
+  std::vector<std::string> order2;
+  for (const auto& g : other)
+    if (order2.empty() || order2.back() != g.branch) order2.push_back(g.branch);
+  EXPECT_EQ(order2[2], "head");
+  EXPECT_EQ(order2[3], "left_arm");
+}
+
+TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
+  for (const char* name : {"bomb_robot_simple", "human_simple", "human_clutter"}) {
+    SCOPED_TRACE(name);
+    const Problem p = load_problem(test::kData + "/problems/" + name + ".yaml");
+    PlannerSettings s;
+    const PlanResult r = plan(p, s);
+    ASSERT_EQ(r.status, "solved") << r.failure_reason;
+    EXPECT_TRUE(r.certified);
+    EXPECT_LE(r.certified_max_step, s.certify_step + 1e-12);
+    EXPECT_GT(r.min_clearance_m, 0.0);
+    const std::string json = result_record_json(p, name, s, r);
+    EXPECT_NE(json.find("\"status\":\"solved\""), std::string::npos);
+    EXPECT_NE(json.find("\"format\":\"anthroplan-result/1\""), std::string::npos);
+  }
+}
+
+TEST(Planner, ThreadCountAndEvaluationOrderDoNotChangeTheResult) {
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_simple.yaml");
+  PlannerSettings s;
+  s.resolution = 20;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.threads = 1;
+  const PlanResult one = plan(p, s);
+  s.search.threads = 2;
+  const PlanResult two = plan(p, s);
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  const PlanResult lazy = plan(p, s);
+  ASSERT_EQ(one.status, "solved");
+  ASSERT_EQ(one.trajectory.size(), two.trajectory.size());
+  ASSERT_EQ(one.trajectory.size(), lazy.trajectory.size());
+  for (size_t i = 0; i < one.trajectory.size(); ++i) {
+    EXPECT_EQ(one.trajectory[i], two.trajectory[i]);
+    EXPECT_EQ(one.trajectory[i], lazy.trajectory[i]);
+  }
+  EXPECT_LT(lazy.cells, one.cells);
+}
+
+TEST(Planner, WithoutLookaheadTheHumanNeedsBacktrackingAndStillSucceeds) {
+  const Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
+  PlannerSettings s;
+  s.lookahead = false;
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_GT(r.backtracks, 0);
+}
+
+TEST(Planner, StartInCollisionIsAResultNotAnError) {
+  Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
+  p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
+  const PlanResult r = plan(p, PlannerSettings{});
+  EXPECT_EQ(r.status, "start_in_collision");
+}
+
+}  // namespace
+}  // namespace anthroplan
