@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The main job (make demo): checks every shipped problem and the 1,200 MotionBenchMaker Baxter problems with
-# `anthroplan check`, and writes what it found to out/demo/ (one report per problem, a summary in
-# out/demo/summary.md). Progress on a terminal; quiet when piped.
+# `anthroplan check`, plans every shipped problem (the paper's two scenes among them) with `anthroplan plan`,
+# and writes what it found to out/demo/ (check reports, result records in plans/, a summary in
+# out/demo/summary.md). Progress on a terminal; quiet when piped. A plan that fails is reported, not fatal:
+# the summary says which problems the planner does not solve yet.
 set -euo pipefail
 build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin="$build/anthroplan"
 out="$root/out/demo"
-rm -rf "$out.tmp" && mkdir -p "$out.tmp/problems" "$out.tmp/mbm"
+rm -rf "$out.tmp" && mkdir -p "$out.tmp/problems" "$out.tmp/mbm" "$out.tmp/plans"
 tty=false; [ -t 1 ] && tty=true
 
 summary="$out.tmp/summary.md"
@@ -34,6 +36,35 @@ for p in "$root"/data/problems/*.yaml; do
   echo "| $name | $rc | ${start:-?} | ${goal:-?} |" >> "$summary"
   [ "$rc" -eq 0 ] || bad=$((bad + 1))
   $tty && echo "checked $name: exit $rc"
+done
+
+{
+  echo
+  echo "## Plans (anthroplan plan, default settings): result records in plans/"
+  echo
+  echo "| problem | status | certified | time (s) | points | backtracks | length | min clearance (m) |"
+  echo "|---|---|---|---|---|---|---|---|"
+} >> "$summary"
+for p in "$root"/data/problems/*.yaml; do
+  name=$(basename "$p" .yaml)
+  $tty && echo "planning $name"
+  set +e
+  "$bin" plan "$p" -o "$out.tmp/plans/$name.json" --quiet > /dev/null 2> "$out.tmp/plans/$name.log"
+  rc=$?
+  set -e
+  if [ -f "$out.tmp/plans/$name.json" ]; then
+    python3 - "$out.tmp/plans/$name.json" "$name" >> "$summary" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+m = r["metrics"]
+print(f"| {sys.argv[2]} | {r['status']} | {m['certified']} | {r['times_s']['total']:.2f} | "
+      f"{len(r['joint_trajectory']['points'])} | {r['counts']['backtracks']} | {m['length_rad']:.2f} | "
+      f"{(m['min_clearance_m'] if m['min_clearance_m'] is not None else float('nan')):.4f} |")
+PY
+  else
+    echo "| $name | error (exit $rc) | | | | | | |" >> "$summary"
+    bad=$((bad + 1))
+  fi
 done
 
 mbm="$build/mbm/problems"

@@ -28,6 +28,7 @@ const char* kHelp =
     "  --evaluation E             eager (default: full slices) or lazy (cells the search reaches; with --search cells)\n"
     "  --branch-order A,B,...     default right_arm,left_arm,head,right_leg,left_leg\n"
     "  --backtracks N             backtracking budget (default 12)\n"
+    "  --lookahead on|off         also check later groups' links on their straight start-goal line (default on)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"
     "  --time-limit S             seconds (default 60)\n"
@@ -106,6 +107,10 @@ int plan_command(const std::vector<std::string>& args) {
             throw std::invalid_argument("--branch-order: unknown branch '" + b + "' (right_arm, left_arm, head, right_leg, left_leg)");
           settings.grouping.branch_order.push_back(b);
         }
+      } else if (a == "--lookahead") {
+        const std::string v = value();
+        if (v != "on" && v != "off") throw std::invalid_argument("--lookahead expects on or off");
+        settings.lookahead = v == "on";
       } else if (a == "--backtracks") settings.backtrack_budget = to_int(a, value());
       else if (a == "--certify-step") {
         settings.certify_step = to_double(a, value());

@@ -92,6 +92,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   for (const auto& b : settings.grouping.branch_order) j.value(b);
   j.end_array();
   j.key("backtrack_budget").value(settings.backtrack_budget);
+  j.key("lookahead").value(settings.lookahead);
   j.key("playback_step").value(settings.playback_step);
   j.key("certify_step").value(settings.certify_step);
   j.key("time_limit_s").value(settings.time_limit_s);

@@ -21,6 +21,28 @@ bool has(const std::string& s, std::initializer_list<const char*> words) {
   return false;
 }
 
+/// A link belongs to the group of the last DOF on its path to the world (none: fixed to the world).
+void assign_links(const Figure& figure, std::vector<GroupSpec>& groups) {
+  const auto& joints = figure.joints();
+  const auto& bodies = figure.bodies();
+  std::vector<int> group_of_dof(figure.dof_count(), -1);
+  for (size_t g = 0; g < groups.size(); ++g)
+    for (int d : groups[g].dofs) group_of_dof[d] = static_cast<int>(g);
+  for (size_t l = 0; l < figure.links().size(); ++l) {
+    if (figure.links()[l].collision.empty()) continue;
+    int latest = -1;
+    for (int body = figure.links()[l].body; body >= 0;) {
+      const int j = bodies[body].parent_joint;
+      if (j < 0) break;
+      int leader = j;
+      while (joints[leader].mimic_leader >= 0) leader = joints[leader].mimic_leader;
+      if (joints[leader].dof >= 0) latest = std::max(latest, group_of_dof[joints[leader].dof]);
+      body = joints[j].parent_body;
+    }
+    if (latest >= 0) groups[latest].links.push_back(static_cast<int>(l));
+  }
+}
+
 }  // namespace
 
 std::string branch_label(const std::string& name) {
@@ -137,23 +159,21 @@ std::vector<GroupSpec> derive_groups(const Figure& figure, const GroupingSetting
   std::stable_sort(top.begin(), top.end(), [&](int a, int b) { return chains[a].rank < chains[b].rank; });
   for (int c : top) emit(c);
   if (!base_z_placed) groups.push_back({{base_z}, !groups.empty(), {}, "base"});
-
-  // Links: a link belongs to the group of the last DOF on its path to the world.
-  std::vector<int> group_of_dof(figure.dof_count(), -1);
-  for (size_t g = 0; g < groups.size(); ++g)
-    for (int d : groups[g].dofs) group_of_dof[d] = static_cast<int>(g);
-  for (size_t l = 0; l < figure.links().size(); ++l) {
-    int latest = -1;
-    for (int body = figure.links()[l].body; body >= 0;) {
-      const int j = bodies[body].parent_joint;
-      if (j < 0) break;
-      int leader = j;
-      while (joints[leader].mimic_leader >= 0) leader = joints[leader].mimic_leader;
-      if (joints[leader].dof >= 0) latest = std::max(latest, group_of_dof[joints[leader].dof]);
-      body = joints[j].parent_body;
+  assign_links(figure, groups);
+  // A group whose joints move no geometry of their own cannot see anything: it joins the next group of its
+  // branch (up to 3 joints), so that, say, the wrist joints are planned with the hand they carry.
+  for (size_t g = 0; g + 1 < groups.size();) {
+    if (groups[g].links.empty() && groups[g].branch != "base" && groups[g + 1].branch == groups[g].branch &&
+        groups[g].dofs.size() + groups[g + 1].dofs.size() <= 3) {
+      groups[g].dofs.insert(groups[g].dofs.end(), groups[g + 1].dofs.begin(), groups[g + 1].dofs.end());
+      groups.erase(groups.begin() + g + 1);
+      for (auto& grp : groups) grp.links.clear();
+      assign_links(figure, groups);
+      continue;
     }
-    if (latest >= 0) groups[latest].links.push_back(static_cast<int>(l));
+    ++g;
   }
+
   return groups;
 }
 

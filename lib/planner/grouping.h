@@ -12,7 +12,7 @@ namespace anthroplan {
 struct GroupSpec {
   std::vector<int> dofs;            ///< the group's own joints (DOF indices), 1 to 3
   bool has_parameter = true;        ///< axis 0 is the preceding group's parameter t
-  std::vector<int> links;           ///< links whose pose depends on these DOFs and no later group's
+  std::vector<int> links;           ///< links with geometry whose pose depends on these DOFs and no later group's
   std::string branch;               ///< "base", "spine", "right_arm", "left_arm", "head", "right_leg", ...
 };
 
@@ -23,7 +23,8 @@ struct GroupingSettings {
 };
 
 /// Derives the grouping from the kinematic tree. The base joints (base_x, base_y, base_yaw) form the first
-/// group; base_z, when present, joins the first spine group as an extra joint. Links fixed to the world (no
+/// group; base_z, when present, joins the first spine group as an extra joint. A group whose joints move no
+/// geometry of their own joins the next group of its branch (up to 3 joints). Links fixed to the world (no
 /// DOF above them) belong to no group: every group checks against them.
 /// @throws std::invalid_argument for joints_per_group outside 1..3.
 std::vector<GroupSpec> derive_groups(const Figure& figure, const GroupingSettings& settings);

@@ -93,7 +93,9 @@ class Planner {
   /// The group's grid, aligned so that the goal lies on a cell centre: t's centres run from 0 to 1 (both
   /// ends included), a joint's centres are goal + k h inside its limits, h = range / (resolution - 1).
   std::vector<GridAxis> axes_of(const GroupSpec& g) const {
-    const int n = std::max(2, settings_.resolution);
+    // Four axes (a parameter and three joints) at full resolution would be res^4 cells: cap them at 16.
+    const int axes_count = static_cast<int>(g.dofs.size()) + (g.has_parameter ? 1 : 0);
+    const int n = std::max(2, axes_count >= 4 ? std::min(settings_.resolution, 16) : settings_.resolution);
     std::vector<GridAxis> axes;
     if (g.has_parameter) axes.push_back({-0.5 / (n - 1), 1.0 + 0.5 / (n - 1), n});
     for (int d : g.dofs) {

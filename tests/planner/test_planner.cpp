@@ -106,7 +106,8 @@ TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
   for (const auto& g : groups) {
     dofs += static_cast<int>(g.dofs.size());
     if (g.branch != "base") {
-      EXPECT_LE(g.dofs.size(), 2u);
+      EXPECT_LE(g.dofs.size(), 3u);
+      EXPECT_FALSE(g.links.empty()) << "a group that moves no geometry";  // e.g. the wrist joins the hand
     }
     EXPECT_TRUE(g.has_parameter || &g == &groups[0]);
   }
@@ -122,7 +123,8 @@ TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
 }
 
 TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
-  for (const char* name : {"bomb_robot_simple", "human_simple", "human_clutter"}) {
+  // two_apertures (the paper's Figure 7) is not solved yet: see the README.
+  for (const char* name : {"bomb_robot_simple", "bomb_robot_clutter", "human_simple", "human_clutter"}) {
     SCOPED_TRACE(name);
     const Problem p = load_problem(test::kData + "/problems/" + name + ".yaml");
     PlannerSettings s;
@@ -166,6 +168,17 @@ TEST(Planner, WithoutLookaheadTheHumanNeedsBacktrackingAndStillSucceeds) {
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   EXPECT_TRUE(r.certified);
   EXPECT_GT(r.backtracks, 0);
+}
+
+TEST(Planner, TheBombRobotBendsForwardUnderTheLintel) {
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_clutter.yaml");
+  const PlanResult r = plan(p, PlannerSettings{});
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  const int x = p.figure->find_dof("base_x"), pitch = p.figure->find_dof("waist_pitch");
+  double bend_at_wall = 0;
+  for (const auto& q : r.trajectory)
+    if (std::abs(q[x] - 1.5) < 0.1) bend_at_wall = std::max(bend_at_wall, q[pitch]);
+  EXPECT_GT(bend_at_wall, 0.5);  // the 1.39 m robot passes a 1.15 m opening only bent forward
 }
 
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
