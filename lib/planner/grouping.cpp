@@ -160,20 +160,22 @@ std::vector<GroupSpec> derive_groups(const Figure& figure, const GroupingSetting
   for (int c : top) emit(c);
   if (!base_z_placed) groups.push_back({{base_z}, !groups.empty(), {}, "base"});
   assign_links(figure, groups);
-  // A group whose joints move no geometry of their own cannot see anything: it joins the next group of its
-  // branch (up to 3 joints), so that, say, the wrist joints are planned with the hand they carry.
+  // A group whose joints move no geometry of their own cannot see anything: it takes joints from the next
+  // group of its branch (up to 3 in all) until it moves some, so that, say, the wrist joints are planned
+  // with the hand they carry and the hip joints with the thigh.
   for (size_t g = 0; g + 1 < groups.size();) {
-    if (groups[g].links.empty() && groups[g].branch != "base" && groups[g + 1].branch == groups[g].branch &&
-        groups[g].dofs.size() + groups[g + 1].dofs.size() <= 3) {
-      groups[g].dofs.insert(groups[g].dofs.end(), groups[g + 1].dofs.begin(), groups[g + 1].dofs.end());
-      groups.erase(groups.begin() + g + 1);
+    GroupSpec& here = groups[g];
+    GroupSpec& next = groups[g + 1];
+    if (here.links.empty() && here.branch != "base" && next.branch == here.branch && here.dofs.size() < 3) {
+      here.dofs.push_back(next.dofs.front());
+      next.dofs.erase(next.dofs.begin());
+      if (next.dofs.empty()) groups.erase(groups.begin() + g + 1);
       for (auto& grp : groups) grp.links.clear();
       assign_links(figure, groups);
       continue;
     }
     ++g;
   }
-
   return groups;
 }
 

@@ -160,17 +160,7 @@ TEST(Planner, ThreadCountAndEvaluationOrderDoNotChangeTheResult) {
   EXPECT_LT(lazy.cells, one.cells);
 }
 
-TEST(Planner, WithoutLookaheadTheHumanNeedsBacktrackingAndStillSucceeds) {
-  const Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
-  PlannerSettings s;
-  s.lookahead = false;
-  const PlanResult r = plan(p, s);
-  ASSERT_EQ(r.status, "solved") << r.failure_reason;
-  EXPECT_TRUE(r.certified);
-  EXPECT_GT(r.backtracks, 0);
-}
-
-TEST(Planner, TheBombRobotBendsForwardUnderTheLintel) {
+TEST(Planner, TheBombRobotBacktracksAndBendsForwardUnderTheLintel) {
   const Problem p = load_problem(test::kData + "/problems/bomb_robot_clutter.yaml");
   const PlanResult r = plan(p, PlannerSettings{});
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
@@ -179,6 +169,8 @@ TEST(Planner, TheBombRobotBendsForwardUnderTheLintel) {
   for (const auto& q : r.trajectory)
     if (std::abs(q[x] - 1.5) < 0.1) bend_at_wall = std::max(bend_at_wall, q[pitch]);
   EXPECT_GT(bend_at_wall, 0.5);  // the 1.39 m robot passes a 1.15 m opening only bent forward
+  EXPECT_GT(r.backtracks, 0);    // a group finds no path until an earlier one re-plans
+  EXPECT_TRUE(r.certified);
 }
 
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
