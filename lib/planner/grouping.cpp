@@ -45,6 +45,24 @@ void assign_links(const Figure& figure, std::vector<GroupSpec>& groups) {
 
 }  // namespace
 
+std::vector<GroupSpec> groups_from_names(const Figure& figure,
+                                         const std::vector<std::pair<std::string, std::vector<std::string>>>& named) {
+  std::vector<GroupSpec> groups;
+  for (const auto& [branch, joints] : named) {
+    GroupSpec g;
+    g.branch = branch;
+    g.has_parameter = !groups.empty();
+    for (const auto& j : joints) {
+      const int d = figure.find_dof(j);
+      if (d < 0) throw std::invalid_argument("'" + j + "' is not a movable joint of the figure");
+      g.dofs.push_back(d);
+    }
+    groups.push_back(std::move(g));
+  }
+  assign_links(figure, groups);
+  return groups;
+}
+
 std::string branch_label(const std::string& name) {
   const std::string n = lower(name);
   const bool right = n.rfind("r_", 0) == 0 || has(n, {"right", "_r_"});

@@ -29,6 +29,9 @@ struct GroupingSettings {
 /// @throws std::invalid_argument for joints_per_group outside 1..3.
 std::vector<GroupSpec> derive_groups(const Figure& figure, const GroupingSettings& settings);
 
+/// Groups as a groups file names them (scene/problem.h), in planning order; links assigned as above.
+std::vector<GroupSpec> groups_from_names(const Figure& figure, const std::vector<std::pair<std::string, std::vector<std::string>>>& named);
+
 /// The branch a joint or link name suggests: right_arm, left_arm, head, right_leg, left_leg, or "".
 std::string branch_label(const std::string& name);
 

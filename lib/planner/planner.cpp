@@ -41,12 +41,18 @@ struct ParameterizedPath {
   }
 };
 
+std::vector<GroupSpec> named_groups(const Problem& problem) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> named;
+  for (const auto& g : problem.groups) named.emplace_back(g.branch, g.joints);
+  return groups_from_names(*problem.figure, named);
+}
+
 class Planner {
  public:
   Planner(const Problem& problem, const PlannerSettings& settings)
       : problem_(problem), figure_(*problem.figure), settings_(settings),
         world_(figure_, problem.scene.environment, problem.scene.allowed),
-        groups_(derive_groups(figure_, settings.grouping)) {}
+        groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {}
 
   PlanResult run() {
     const auto t0 = Clock::now();

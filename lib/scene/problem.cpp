@@ -107,6 +107,37 @@ Eigen::VectorXd configuration_from_names(const Figure& figure, const std::vector
   return q;
 }
 
+std::vector<NamedGroup> load_groups(const std::string& path, const Figure& figure) {
+  const yaml::File f(path);
+  const YAML::Node root = f.root();
+  f.expect_map(root, {"format", "groups"}, "groups file");
+  const std::string format = f.string(f.required(root, "format", "groups file"), "format");
+  if (format != "anthroplan-groups/1") f.fail(root["format"], "format '" + format + "': expected anthroplan-groups/1");
+  const YAML::Node list = f.required(root, "groups", "groups file");
+  f.expect_sequence(list, "groups");
+  if (list.size() == 0) f.fail(list, "groups: expected at least one group");
+  std::vector<NamedGroup> groups;
+  std::set<std::string> used;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node g = list[i];
+    const std::string where = "group " + std::to_string(i);
+    f.expect_map(g, {"branch", "joints"}, where);
+    NamedGroup ng;
+    ng.branch = g["branch"] ? f.string(g["branch"], where + " branch") : "group" + std::to_string(i);
+    const YAML::Node joints = f.required(g, "joints", where);
+    ng.joints = f.strings(joints, where + " joints");
+    const size_t most = i == 0 ? 4 : 3;
+    if (ng.joints.empty() || ng.joints.size() > most)
+      f.fail(joints, where + ": expected 1 to " + std::to_string(most) + " joints, got " + std::to_string(ng.joints.size()));
+    for (const auto& j : ng.joints) {
+      if (figure.find_dof(j) < 0) f.fail(joints, where + ": '" + j + "' is not a movable joint of figure '" + figure.name() + "'");
+      if (!used.insert(j).second) f.fail(joints, where + ": joint '" + j + "' is already in an earlier group");
+    }
+    groups.push_back(std::move(ng));
+  }
+  return groups;
+}
+
 Problem load_problem(const std::string& path, const std::vector<std::string>& package_paths) {
   const yaml::File f(path);
   const YAML::Node root = f.root();
@@ -133,6 +164,7 @@ Problem load_problem(const std::string& path, const std::vector<std::string>& pa
     f.fail(root["request"], "give either request or start/goal, not both");
   if (!has_request && !root["goal"]) f.fail(root, "problem: missing key 'goal' (or 'request')");
   load_parts(p);
+  if (!p.groups_path.empty()) p.groups = load_groups(p.groups_path, *p.figure);
   if (has_request) {
     p.request_path = f.relative_path(root["request"], "request");
     apply_request(p, load_motion_request(p.request_path));

@@ -11,6 +11,17 @@
 
 namespace anthroplan {
 
+/// One Cspace group as a groups file names it (anthroplan-groups/1): its branch label and joint names.
+struct NamedGroup {
+  std::string branch;
+  std::vector<std::string> joints;
+};
+
+/// Reads a groups file: `format: anthroplan-groups/1` and `groups: [{branch: b, joints: [j, ...]}, ...]`, in
+/// planning order. Every joint must be a DOF of `figure`, named once, 1 to 3 per group (4 in the first).
+/// @throws InputError with file and line.
+std::vector<NamedGroup> load_groups(const std::string& path, const Figure& figure);
+
 struct Problem {
   std::string source;               ///< the problem file, or "" when assembled from parts
   std::string name;
@@ -19,6 +30,7 @@ struct Problem {
   std::shared_ptr<const Figure> figure;
   PlanningScene scene;
   Eigen::VectorXd start, goal;      ///< full configurations (Figure::dof_names order)
+  std::vector<NamedGroup> groups;   ///< from the groups file; empty: derive from the tree
   std::vector<std::string> warnings;  ///< e.g. request joints the figure does not have
 };
 

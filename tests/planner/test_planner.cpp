@@ -124,7 +124,8 @@ TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
 
 TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
   // two_apertures (the paper's Figure 7) is not solved yet: see the README.
-  for (const char* name : {"bomb_robot_simple", "bomb_robot_clutter", "human_simple", "human_clutter"}) {
+  for (const char* name : {"bomb_robot_simple", "bomb_robot_clutter", "human_simple", "human_clutter",
+                           "bomb_robot_clutter_paper_groups"}) {
     SCOPED_TRACE(name);
     const Problem p = load_problem(test::kData + "/problems/" + name + ".yaml");
     PlannerSettings s;
@@ -171,6 +172,17 @@ TEST(Planner, TheBombRobotBacktracksAndBendsForwardUnderTheLintel) {
   EXPECT_GT(bend_at_wall, 0.5);  // the 1.39 m robot passes a 1.15 m opening only bent forward
   EXPECT_GT(r.backtracks, 0);    // a group finds no path until an earlier one re-plans
   EXPECT_TRUE(r.certified);
+}
+
+TEST(Planner, ThePapersThirteenGroupSchemeFromAGroupsFile) {
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_clutter_paper_groups.yaml");
+  ASSERT_EQ(p.groups.size(), 13u);
+  const PlanResult r = plan(p, PlannerSettings{});
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  ASSERT_EQ(r.groups.size(), 13u);
+  EXPECT_EQ(r.groups[2].spec.dofs.size(), 1u);  // waist_roll alone, as in the paper
+  EXPECT_EQ(r.groups[12].spec.dofs, std::vector<int>{p.figure->find_dof("head_tilt")});
 }
 
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
