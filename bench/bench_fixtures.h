@@ -37,6 +37,12 @@ inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
     if (static_cast<int>(s.random.size()) < count) s.random.push_back(q);
     if (free && static_cast<int>(s.valid.size()) < count) s.valid.push_back(q);
   }
+  // Warm-up: the distance fields compute their bricks where first queried; do that before timing.
+  for (const auto* set : {&s.random, &s.valid})
+    for (const auto& q : *set) {
+      forward_kinematics(*s.problem.figure, q, state);
+      s.world->in_collision(state, s.world->full_query());
+    }
   return s;
 }
 

@@ -157,7 +157,6 @@ std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, const st
   settings.margin_m = 0.1;
   settings.cap_m = 0.1;
   settings.max_nodes = 1'000'000;
-  settings.threads = 1;
   return std::make_unique<EnvironmentGeometry>(own, settings);
 }
 
@@ -358,10 +357,7 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   const LinkGeometry& g = links_[link];
   if (g.empty() || env_->pieces().empty()) return {kInf, kInf};
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
-  double sphere_lower = kInf;
-  for (const Sphere& s : g.cover_B.spheres)
-    sphere_lower = std::min(sphere_lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
+  double sphere_lower = sphere_lower_bound(state, link);
   if (sphere_lower <= 0.0) {
     // Clearance counts every obstacle, allowed ones too (as link_clearance_exact does).
     if (link_env_exact(state, link, nullptr, false)) return {sphere_lower - kClearanceSlack_m, 0.0};
@@ -413,10 +409,27 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   return {lower - kClearanceSlack_m, upper + kClearanceSlack_m};
 }
 
-DistanceBound CollisionWorld::clearance(const FigureState& state, const CollisionQuery& query) const {
+double CollisionWorld::sphere_lower_bound(const FigureState& state, int link) const {
+  // Every point of the link is in some sphere: dist(link) >= min over spheres of (dist(centre) - radius).
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  double lower = kInf;
+  for (const Sphere& s : links_[link].cover_B.spheres)
+    lower = std::min(lower, env_->signed_distance(transform_point(X_WB, s.center)) - s.radius);
+  return lower;
+}
+
+DistanceBound CollisionWorld::clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m,
+                                        int budget) const {
+  // Links in order of their cheap sphere bound; a link whose bound is above the best upper bound so far
+  // cannot be the nearest, and the lower bounds of those refined already bound the minimum.
+  std::vector<std::pair<double, int>> order;
+  for (int l : query.env_links_)
+    if (!links_[l].empty()) order.emplace_back(sphere_lower_bound(state, l), l);
+  std::sort(order.begin(), order.end());
   DistanceBound out{kInf, kInf};
-  for (int l : query.env_links_) {
-    const DistanceBound b = link_clearance(state, l);
+  for (const auto& [bound, l] : order) {
+    if (bound >= out.upper_m) break;
+    const DistanceBound b = link_clearance(state, l, tolerance_m, budget);
     out.lower_m = std::min(out.lower_m, b.lower_m);
     out.upper_m = std::min(out.upper_m, b.upper_m);
   }

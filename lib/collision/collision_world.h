@@ -93,8 +93,12 @@ class CollisionWorld {
   /// are spent; the width returned is the error bound of this answer. Collision: upper 0 and lower <= 0.
   DistanceBound link_clearance(const FigureState& state, int link, double tolerance_m = 5e-4,
                                int budget = 4000) const;
-  /// The smallest link_clearance over the query's environment links (lower and upper separately).
-  DistanceBound clearance(const FigureState& state, const CollisionQuery& query) const;
+  /// The distance between the query's environment links and the environment, as an interval holding the
+  /// exact value (the smallest link_clearance; links that cannot be the nearest are not refined).
+  DistanceBound clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m = 5e-4,
+                          int budget = 4000) const;
+  /// The sphere-cover lower bound of a link's distance to the environment (exact point distances). O(spheres).
+  double sphere_lower_bound(const FigureState& state, int link) const;
   /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.
   double link_clearance_exact(const FigureState& state, int link) const;
 
@@ -106,8 +110,8 @@ class CollisionWorld {
   uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
   uint64_t exact_fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
 
-  /// Builds now what the fast path otherwise builds on first use (the distance fields of the environment
-  /// and of every link), so that later queries have even cost. Optional.
+  /// Sets up now what the fast path otherwise sets up on first use (the distance fields of the environment,
+  /// of every link and of every body; their bricks are still computed where first queried). Optional.
   void prepare() const;
 
   /// The sphere cover of a link in its body's frame (for tests and pictures).

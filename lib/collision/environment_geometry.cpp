@@ -120,11 +120,17 @@ struct EnvironmentGeometry::Embree {
   }
 };
 
+/// The distance field, computed lazily in bricks of 8 x 8 x 8 nodes (each once, on first use, by whichever
+/// thread needs it; a node's value does not depend on which thread computes it).
 struct EnvironmentGeometry::Field {
+  static constexpr int kBrick = 8;
   Vec3 origin;
   double h = 0;
   int n[3] = {0, 0, 0};
-  std::vector<float> value;
+  int nb[3] = {0, 0, 0};
+  std::unique_ptr<std::once_flag[]> once;
+  std::unique_ptr<std::unique_ptr<float[]>[]> bricks;
+  bool empty() const { return n[0] == 0; }
 };
 
 EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings)
@@ -218,41 +224,48 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
 void EnvironmentGeometry::build_field() const {
   std::call_once(field_once_, [this] {
     auto f = std::make_unique<Field>();
-    if (bounds_.empty()) {
-      field_ = std::move(f);
-      return;
+    if (!bounds_.empty()) {
+      const Vec3 lo = bounds_.lo - Vec3::Constant(settings_.margin_m);
+      const Vec3 extent = bounds_.hi - bounds_.lo + Vec3::Constant(2 * settings_.margin_m);
+      double h = settings_.resolution_m;
+      auto count = [&](double hh) {
+        size_t c = 1;
+        for (int k = 0; k < 3; ++k) c *= static_cast<size_t>(std::ceil(extent[k] / hh)) + 1;
+        return c;
+      };
+      while (count(h) > settings_.max_nodes) h *= 1.1;
+      f->origin = lo;
+      f->h = h;
+      size_t bricks = 1;
+      for (int k = 0; k < 3; ++k) {
+        f->n[k] = static_cast<int>(std::ceil(extent[k] / h)) + 1;
+        f->nb[k] = (f->n[k] + Field::kBrick - 1) / Field::kBrick;
+        bricks *= f->nb[k];
+      }
+      f->once = std::make_unique<std::once_flag[]>(bricks);
+      f->bricks = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
     }
-    const Vec3 lo = bounds_.lo - Vec3::Constant(settings_.margin_m);
-    const Vec3 extent = bounds_.hi - bounds_.lo + Vec3::Constant(2 * settings_.margin_m);
-    double h = settings_.resolution_m;
-    auto count = [&](double hh) {
-      size_t c = 1;
-      for (int k = 0; k < 3; ++k) c *= static_cast<size_t>(std::ceil(extent[k] / hh)) + 1;
-      return c;
-    };
-    while (count(h) > settings_.max_nodes) h *= 1.1;
-    f->origin = lo;
-    f->h = h;
-    for (int k = 0; k < 3; ++k) f->n[k] = static_cast<int>(std::ceil(extent[k] / h)) + 1;
-    f->value.resize(static_cast<size_t>(f->n[0]) * f->n[1] * f->n[2]);
-    const int threads = settings_.threads > 0 ? settings_.threads
-                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // Each node is independent: the field is the same at any thread count.
-    auto work = [&](int first_z, int step) {
-      for (int z = first_z; z < f->n[2]; z += step)
-        for (int y = 0; y < f->n[1]; ++y)
-          for (int x = 0; x < f->n[0]; ++x) {
-            const Vec3 p = lo + h * Vec3(x, y, z);
-            const double d = std::clamp(signed_distance(p, settings_.cap_m), -settings_.cap_m, settings_.cap_m);
-            f->value[(static_cast<size_t>(z) * f->n[1] + y) * f->n[0] + x] = static_cast<float>(d - kFieldSlack_m);
-          }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-    work(0, threads);
-    for (auto& t : pool) t.join();
     field_ = std::move(f);
   });
+}
+
+const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
+  const Field& f = *field_;
+  constexpr int B = Field::kBrick;
+  const size_t b = (static_cast<size_t>(z / B) * f.nb[1] + y / B) * f.nb[0] + x / B;
+  std::call_once(f.once[b], [&] {
+    auto values = std::make_unique<float[]>(B * B * B);
+    const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
+    for (int k = 0; k < B; ++k)
+      for (int j = 0; j < B; ++j)
+        for (int i = 0; i < B; ++i) {
+          const Vec3 p = f.origin + f.h * Vec3(x0 + i, y0 + j, z0 + k);
+          const double d = std::clamp(signed_distance(p, settings_.cap_m), -settings_.cap_m, settings_.cap_m);
+          values[(k * B + j) * B + i] = static_cast<float>(d - kFieldSlack_m);
+        }
+    f.bricks[b] = std::move(values);
+  });
+  return &f.bricks[b][((z % B) * B + (y % B)) * B + (x % B)];
 }
 
 double EnvironmentGeometry::field_resolution() const {
@@ -263,13 +276,13 @@ double EnvironmentGeometry::field_resolution() const {
 const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const {
   build_field();
   const Field& f = *field_;
-  if (f.value.empty()) return nullptr;
+  if (f.empty()) return nullptr;
   const Vec3 u = (p - f.origin) / f.h;
   const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
             z = static_cast<int>(std::floor(u.z() + 0.5));
   if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return nullptr;
   node = f.origin + f.h * Vec3(x, y, z);
-  return &f.value[(static_cast<size_t>(z) * f.n[1] + y) * f.n[0] + x];
+  return field_value(x, y, z);
 }
 
 double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
@@ -285,7 +298,7 @@ double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
   Vec3 node;
   const float* v = nearest_node(p, node);
-  if (!v) return field_->value.empty() ? 1e300 : box_distance(bounds_, p);
+  if (!v) return field_->empty() ? 1e300 : box_distance(bounds_, p);
   return *v - (p - node).norm();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// The environment prepared for queries: its obstacles' circumscribing polyhedra (geometry/shape.h) as exact
-/// CGAL meshes, an Embree scene for point (and later ray) queries, and a lazily built distance field. Frame:
-/// world W. Lengths in metres. Thread-safe after construction (the field is built once, on first use).
+/// CGAL meshes, an Embree scene for point (and later ray) queries, and a distance field computed lazily in
+/// bricks. Frame: world W. Lengths in metres. Thread-safe after construction (each brick is computed once,
+/// on first use).
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -15,8 +16,7 @@ struct DistanceFieldSettings {
   double resolution_m = 0.02;       ///< node spacing; coarsened when the grid would exceed max_nodes
   double margin_m = 0.3;            ///< the grid covers the obstacles' bounds grown by this
   double cap_m = 0.3;               ///< field values saturate here (still valid lower bounds)
-  size_t max_nodes = 4'000'000;
-  int threads = 0;                  ///< 0: all cores
+  size_t max_nodes = 64'000'000;    ///< virtual: nodes are computed in bricks, only where queried
 };
 
 /// One polyhedron of one obstacle.
@@ -78,6 +78,8 @@ class EnvironmentGeometry {
   void build_field() const;
   /// The field value at the node nearest p (and that node), or null beyond the grid. Builds the field.
   const float* nearest_node(const Vec3& p, Vec3& node) const;
+  /// The value at node (x, y, z), computing its brick on first use. @pre the node is in the grid.
+  const float* field_value(int x, int y, int z) const;
 
   std::vector<ObstaclePiece> pieces_;
   Aabb bounds_;

@@ -306,8 +306,7 @@ class Planner {
     for (size_t i = 0; i < r.trajectory.size(); ++i) {
       if (i > 0) r.length += (r.trajectory[i] - r.trajectory[i - 1]).norm();
       forward_kinematics(figure_, r.trajectory[i], state);
-      double c = 1e300;
-      for (int l : world_.full_query().environment_links()) c = std::min(c, world_.link_clearance(state, l, 2e-3, 300).lower_m);
+      const double c = world_.clearance(state, world_.full_query(), 2e-3, 300).lower_m;
       r.min_clearance_m = std::min(r.min_clearance_m, c);
       sum += c;
     }
