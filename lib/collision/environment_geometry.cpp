@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -129,7 +130,8 @@ struct EnvironmentGeometry::Field {
   int n[3] = {0, 0, 0};
   int nb[3] = {0, 0, 0};
   std::unique_ptr<std::once_flag[]> once;
-  std::unique_ptr<std::unique_ptr<float[]>[]> bricks;
+  std::unique_ptr<std::unique_ptr<float[]>[]> storage;
+  std::unique_ptr<std::atomic<const float*>[]> bricks;  // published once computed (release/acquire)
   bool empty() const { return n[0] == 0; }
 };
 
@@ -243,7 +245,9 @@ void EnvironmentGeometry::build_field() const {
         bricks *= f->nb[k];
       }
       f->once = std::make_unique<std::once_flag[]>(bricks);
-      f->bricks = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
+      f->storage = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
+      f->bricks = std::make_unique<std::atomic<const float*>[]>(bricks);
+      for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
     }
     field_ = std::move(f);
   });
@@ -253,6 +257,8 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
   const Field& f = *field_;
   constexpr int B = Field::kBrick;
   const size_t b = (static_cast<size_t>(z / B) * f.nb[1] + y / B) * f.nb[0] + x / B;
+  const size_t offset = ((z % B) * B + (y % B)) * B + (x % B);
+  if (const float* ready = f.bricks[b].load(std::memory_order_acquire)) return ready + offset;
   std::call_once(f.once[b], [&] {
     auto values = std::make_unique<float[]>(B * B * B);
     const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
@@ -263,9 +269,10 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
           const double d = std::clamp(signed_distance(p, settings_.cap_m), -settings_.cap_m, settings_.cap_m);
           values[(k * B + j) * B + i] = static_cast<float>(d - kFieldSlack_m);
         }
-    f.bricks[b] = std::move(values);
+    f.storage[b] = std::move(values);
+    f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
   });
-  return &f.bricks[b][((z % B) * B + (y % B)) * B + (x % B)];
+  return f.bricks[b].load(std::memory_order_acquire) + offset;
 }
 
 double EnvironmentGeometry::field_resolution() const {

@@ -61,10 +61,37 @@ double triangle_squared_distance(const Triangle& s, const Triangle& t) {
   return best;
 }
 
+bool box_inside(const Aabb& inner, const Aabb& outer) {
+  return (inner.lo.array() >= outer.lo.array()).all() && (inner.hi.array() <= outer.hi.array()).all();
+}
+
 }  // namespace
+
+/// True when a whole component of `other` lies inside the closed `solid` (its surfaces being apart): tested
+/// on one vertex of each component whose box lies inside the solid's box.
+template <class Solid>
+bool holds_component_impl(const Solid& solid, const Aabb& solid_box, const TriangleMesh& other) {
+  for (const auto& c : other.components())
+    if (box_inside(c.box, solid_box) && solid.contains(c.vertex)) return true;
+  return false;
+}
+
+bool holds_component(const ExactMesh& solid, const TriangleMesh& other) {
+  return holds_component_impl(solid, solid.bounds(), other);
+}
+
+bool holds_component(const TriangleMesh& solid, const TriangleMesh& other) {
+  const Aabb box = solid.bounds();
+  bool any = false;
+  for (const auto& c : other.components()) any = any || box_inside(c.box, box);
+  if (!any) return false;
+  const ExactMesh s(solid);
+  return s.closed() && holds_component_impl(s, box, other);
+}
 
 struct ExactMesh::Impl {
   TriangleMesh source;
+  std::vector<TriangleMesh::Component> components;  // of source
   Aabb bounds;
   Mesh mesh;
   bool closed = false;
@@ -74,6 +101,7 @@ struct ExactMesh::Impl {
 
 ExactMesh::ExactMesh(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
   impl_->source = m;
+  impl_->components = m.components();
   impl_->bounds = m.bounds();
   std::vector<Mesh::Vertex_index> vi;
   vi.reserve(m.vertices.size());
@@ -124,15 +152,15 @@ bool ExactMesh::intersects(const TriangleMesh& other, bool other_closed) const {
     if (impl_->tree->do_intersect(to_triangle(other, t))) return true;
   }
   // Surfaces apart: one solid may still hold a whole component of the other.
-  if (impl_->closed)
-    for (const Vec3& p : other.component_representatives())
-      if (contains(p)) return true;
-  if (other_closed && boxes_overlap(impl_->bounds, ob)) {
-    const ExactMesh o(other);
-    if (o.closed())
-      for (const Vec3& p : impl_->source.component_representatives())
-        if (o.contains(p)) return true;
-  }
+  if (impl_->closed && holds_component(*this, other)) return true;
+  if (!other_closed) return false;
+  bool fits = false;  // some component of this mesh fits in the other's box: only then build the other's tree
+  for (const auto& c : impl_->components) fits = fits || box_inside(c.box, ob);
+  if (!fits) return false;
+  const ExactMesh o(other);
+  if (!o.closed()) return false;
+  for (const auto& c : impl_->components)
+    if (box_inside(c.box, ob) && o.contains(c.vertex)) return true;
   return false;
 }
 
@@ -193,21 +221,7 @@ bool meshes_intersect(const TriangleMesh& a, bool a_closed, const TriangleMesh& 
     for (size_t j = 0; j < b.triangles.size(); ++j)
       if (boxes_overlap(sb, b_boxes[j]) && CGAL::do_intersect(ts, to_triangle(b, b.triangles[j]))) return true;
   }
-  auto holds = [](const TriangleMesh& solid, const TriangleMesh& other) {
-    const Aabb box = solid.bounds();
-    std::vector<Vec3> candidates;
-    for (const Vec3& p : other.component_representatives())
-      if ((p.array() >= box.lo.array()).all() && (p.array() <= box.hi.array()).all()) candidates.push_back(p);
-    if (candidates.empty()) return false;
-    const ExactMesh s(solid);
-    if (!s.closed()) return false;
-    for (const Vec3& p : candidates)
-      if (s.contains(p)) return true;
-    return false;
-  };
-  if (a_closed && holds(a, b)) return true;
-  if (b_closed && holds(b, a)) return true;
-  return false;
+  return (a_closed && holds_component(a, b)) || (b_closed && holds_component(b, a));
 }
 
 }  // namespace anthroplan

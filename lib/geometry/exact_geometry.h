@@ -37,6 +37,12 @@ class ExactMesh {
   std::unique_ptr<Impl> impl_;
 };
 
+/// True when a whole connected component of `other` lies inside the closed mesh `solid` (exact inside test on
+/// one vertex of each component whose bounding box lies inside the solid's). The TriangleMesh form builds a
+/// tree only when some component's box fits.
+bool holds_component(const ExactMesh& solid, const TriangleMesh& other);
+bool holds_component(const TriangleMesh& solid, const TriangleMesh& other);
+
 /// The convex hull of `points` as a closed, outward-oriented triangle mesh (CGAL quickhull).
 /// @pre at least 4 points not all in one plane.
 TriangleMesh convex_hull(const std::vector<Vec3>& points);

@@ -44,7 +44,7 @@ bool TriangleMesh::is_convex() const {
   return true;
 }
 
-std::vector<Vec3> TriangleMesh::component_representatives() const {
+std::vector<TriangleMesh::Component> TriangleMesh::components() const {
   std::vector<int> parent(vertices.size());
   for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
   auto find = [&](int x) {
@@ -57,17 +57,18 @@ std::vector<Vec3> TriangleMesh::component_representatives() const {
     parent[find(t[1])] = find(t[0]);
     parent[find(t[2])] = find(t[0]);
   }
-  std::vector<Vec3> reps;
-  std::vector<char> seen(vertices.size(), 0);
+  std::vector<Component> out;
+  std::vector<int> index(vertices.size(), -1);  // root -> component
   for (size_t i = 0; i < vertices.size(); ++i) {
     if (!used[i]) continue;
     const int r = find(static_cast<int>(i));
-    if (!seen[r]) {
-      seen[r] = 1;
-      reps.push_back(vertices[i]);
+    if (index[r] < 0) {
+      index[r] = static_cast<int>(out.size());
+      out.push_back({vertices[i], Aabb{}});
     }
+    out[index[r]].box.extend(vertices[i]);
   }
-  return reps;
+  return out;
 }
 
 TriangleMesh TriangleMesh::transformed(const Pose& X_AB) const {

@@ -22,8 +22,13 @@ struct TriangleMesh {
   /// Closed, of positive volume, and every vertex on the inner side of every face plane (relative
   /// tolerance 1e-9 of the bounding-box diagonal).
   bool is_convex() const;
-  /// One vertex of each connected component (triangles sharing vertices), for containment tests.
-  std::vector<Vec3> component_representatives() const;
+  /// One vertex and the bounding box of each connected component (triangles sharing vertices), for
+  /// containment tests: a component can lie inside a solid only if its box lies inside the solid's box.
+  struct Component {
+    Vec3 vertex;
+    Aabb box;
+  };
+  std::vector<Component> components() const;
   /// The mesh with every vertex mapped through X_AB (vertices given in B, returned in A).
   TriangleMesh transformed(const Pose& X_AB) const;
 };

@@ -58,7 +58,7 @@ TEST(ExactMesh, ContainmentIsTestedForEveryShellOfAMesh) {
   two.vertices.insert(two.vertices.end(), second.vertices.begin(), second.vertices.end());
   for (auto t : second.triangles) two.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   ASSERT_TRUE(two.is_closed());
-  EXPECT_EQ(two.component_representatives().size(), 2u);
+  EXPECT_EQ(two.components().size(), 2u);
   const TriangleMesh inner = box_at(Vec3(0.05, 0.05, 0.05), Vec3(2.05, 0, 0));
   EXPECT_TRUE(ExactMesh(two).intersects(inner, true));
   EXPECT_TRUE(ExactMesh(inner).intersects(two, true));
