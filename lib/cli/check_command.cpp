@@ -93,12 +93,7 @@ bool report_state(const char* label, const Eigen::VectorXd& q, const CollisionWo
 }  // namespace
 
 int check_command(const std::vector<std::string>& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      return 0;
-    }
-  try {
+  return run_command("check", kHelp, args, [&] {
     const Options o = parse(args);
     const Problem p = o.problem.load();
     for (const auto& w : p.warnings) std::cerr << "warning: " << w << "\n";
@@ -123,14 +118,7 @@ int check_command(const std::vector<std::string>& args) {
     if (o.brief)
       std::cout << p.name << " start " << (start_ok ? "ok" : "INVALID") << " goal " << (goal_ok ? "ok" : "INVALID") << "\n";
     return start_ok && goal_ok ? 0 : 1;
-  } catch (const InputError& e) {
-    std::cerr << "anthroplan check: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "anthroplan check: " << e.what() << "\n" << kHelp;
-  } catch (const std::exception& e) {
-    std::cerr << "anthroplan check: " << e.what() << "\n";
-  }
-  return 2;
+  });
 }
 
 }  // namespace anthroplan::cli

@@ -58,12 +58,7 @@ double to_double(const std::string& opt, const std::string& v) {
 }  // namespace
 
 int plan_command(const std::vector<std::string>& args) {
-  for (const auto& a : args)
-    if (a == "--help" || a == "-h") {
-      std::cout << kHelp;
-      return 0;
-    }
-  try {
+  return run_command("plan", kHelp, args, [&] {
     ProblemOptions po;
     PlannerSettings settings;
     std::string output;
@@ -133,14 +128,7 @@ int plan_command(const std::vector<std::string>& args) {
                 << result.time_total_s << " s, " << result.trajectory.size() << " points, " << result.backtracks
                 << " backtracks" << (result.failure_reason.empty() ? "" : "; " + result.failure_reason) << "\n";
     return result.status == "solved" && result.certified ? 0 : 1;
-  } catch (const InputError& e) {
-    std::cerr << "anthroplan plan: " << e.what() << "\n";
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "anthroplan plan: " << e.what() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "anthroplan plan: " << e.what() << "\n";
-  }
-  return 2;
+  });
 }
 
 }  // namespace anthroplan::cli

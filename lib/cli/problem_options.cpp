@@ -1,6 +1,9 @@
 #include "cli/problem_options.h"
 
+#include <iostream>
 #include <stdexcept>
+
+#include "core/error.h"
 
 namespace anthroplan::cli {
 
@@ -37,6 +40,25 @@ Problem ProblemOptions::load() const {
   fs.srdf_path = srdf;
   fs.package_paths = package_paths;
   return assemble_problem(fs, scene, request);
+}
+
+int run_command(const char* name, const char* help, const std::vector<std::string>& args,
+                const std::function<int()>& body) {
+  for (const auto& a : args)
+    if (a == "--help" || a == "-h") {
+      std::cout << help;
+      return 0;
+    }
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << "anthroplan " << name << ": " << e.what() << "\n";
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "anthroplan " << name << ": " << e.what() << "\n" << help;
+  } catch (const std::exception& e) {
+    std::cerr << "anthroplan " << name << ": " << e.what() << "\n";
+  }
+  return 2;
 }
 
 }  // namespace anthroplan::cli

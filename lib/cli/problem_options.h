@@ -1,6 +1,7 @@
 #pragma once
 /// Command-line options shared by the commands that load a problem: PROBLEM.yaml, or
 /// --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml, and --package-path DIR.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,5 +22,10 @@ struct ProblemOptions {
   std::string label() const { return problem.empty() ? request : problem; }
   Problem load() const;
 };
+
+/// Runs a command's body: prints `help` and returns 0 for -h/--help; turns bad input (InputError,
+/// std::invalid_argument) and other failures into a message "anthroplan NAME: ..." and exit code 2.
+int run_command(const char* name, const char* help, const std::vector<std::string>& args,
+                const std::function<int()>& body);
 
 }  // namespace anthroplan::cli

@@ -86,6 +86,26 @@ TEST(CheckCommand, EveryShippedProblemHasAValidStartAndGoal) {
   EXPECT_GE(problems, 3);
 }
 
+TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
+  test::TempDir dir;
+  const std::string out = dir.path() + "/r.json";
+  const CommandRun ok = run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + out +
+                                           " --search cells --evaluation lazy --quiet", test::kData);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  std::ifstream in(out);
+  const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* field : {"\"format\":\"anthroplan-result/1\"", "\"status\":\"solved\"", "\"certified\":true",
+                            "\"joint_names\":[\"base_x\",\"base_y\",\"base_yaw\"", "\"evaluation\":\"lazy\""})
+    EXPECT_NE(record.find(field), std::string::npos) << field;
+  const std::string bad = dir.path() + "/bad.json";
+  EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " --resolution x",
+                           test::kData).exit_code, 2);
+  EXPECT_EQ(run_anthroplan("plan " + test::kTestData + "/broken/problem_unknown_key/problem.yaml -o " + bad,
+                           test::kData).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(bad));
+  EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml", test::kData).exit_code, 2);
+}
+
 TEST(CheckCommand, BadCommandLinesExitTwo) {
   EXPECT_EQ(run_anthroplan("", test::kTestData).exit_code, 2);
   EXPECT_EQ(run_anthroplan("frobnicate", test::kTestData).exit_code, 2);
