@@ -67,18 +67,24 @@ class Planner {
       return r;
     }
     check_ungrouped_joints();
-    // Certification failures re-plan with more clearance, twice at most.
+    // Certification failures re-plan with more clearance, then with finer grids (cell centres are what the
+    // groups test; finer cells leave less between them), at most three times.
     GroupSearchSettings search = settings_.search;
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    resolution_ = settings_.resolution;
+    for (int attempt = 0; attempt < 4; ++attempt) {
       r = PlanResult{};
       plan_groups(search, r, t0);
       if (r.status != "solved") break;
       certify(r);
       if (r.certified) break;
       r.status = "no_path";
-      r.failure_reason = "trajectory failed certification at " + std::to_string(settings_.certify_step);
-      search.clearance_cells += 2;
-      if (settings_.progress) settings_.progress("certification failed; re-planning with clearance " + std::to_string(search.clearance_cells));
+      r.failure_reason = "trajectory failed certification at step " + std::to_string(settings_.certify_step) + " (" +
+                         certification_failure_ + ")";
+      if (attempt == 0) search.clearance_cells += 2;
+      else resolution_ = resolution_ * 3 / 2;
+      if (settings_.progress)
+        settings_.progress("certification failed (" + certification_failure_ + "); re-planning with clearance " +
+                           std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) + " cells per axis");
     }
     if (r.status == "solved") measure(r);
     r.collision_checks = world_.checks();
@@ -98,10 +104,17 @@ class Planner {
 
   /// The group's grid, aligned so that the goal lies on a cell centre: t's centres run from 0 to 1 (both
   /// ends included), a joint's centres are goal + k h inside its limits, h = range / (resolution - 1).
+  bool start_equals_goal(const GroupSpec& g) const {
+    for (int d : g.dofs)
+      if (problem_.start[d] != problem_.goal[d]) return false;
+    return true;
+  }
+
   std::vector<GridAxis> axes_of(const GroupSpec& g) const {
-    // Four axes (a parameter and three joints) at full resolution would be res^4 cells: cap them at 16.
+    // Four axes (a parameter and three joints) at full resolution would be res^4 cells: half as many per axis,
+    // at most 24.
     const int axes_count = static_cast<int>(g.dofs.size()) + (g.has_parameter ? 1 : 0);
-    const int n = std::max(2, axes_count >= 4 ? std::min(settings_.resolution, 16) : settings_.resolution);
+    const int n = std::max(2, axes_count >= 4 ? std::min(24, std::max(16, resolution_ / 2)) : resolution_);
     std::vector<GridAxis> axes;
     if (g.has_parameter) axes.push_back({-0.5 / (n - 1), 1.0 + 0.5 / (n - 1), n});
     for (int d : g.dofs) {
@@ -236,21 +249,28 @@ class Planner {
         if (k < n) variant[k] = 0;
         continue;
       }
-      // Backtrack: the nearest earlier group with a variant left re-plans; the later ones start over.
+      // First this group's own variants; then backtrack: the nearest earlier group with a variant left
+      // re-plans and the later ones start over. A first group that does not move has no other path.
+      if (r.backtracks >= settings_.backtrack_budget) {
+        r.status = "no_path";
+        r.failure_group = k;
+        r.failure_reason = found.failure + " (backtracking budget spent)";
+        return;
+      }
+      ++r.backtracks;
+      if (variant[k] + 1 < kVariants) {
+        ++variant[k];
+        continue;
+      }
       int back = k - 1;
-      while (back >= 0 && variant[back] + 1 >= kVariants) --back;
-      if (back < 0 || r.backtracks >= settings_.backtrack_budget) {
-        if (variant[k] + 1 < kVariants && r.backtracks < settings_.backtrack_budget) {
-          ++variant[k];
-          ++r.backtracks;
-          continue;
-        }
+      auto fixed = [&](int j) { return !groups_[j].has_parameter && start_equals_goal(groups_[j]); };
+      while (back >= 0 && (variant[back] + 1 >= kVariants || fixed(back))) --back;
+      if (back < 0) {
         r.status = "no_path";
         r.failure_group = k;
         r.failure_reason = found.failure;
         return;
       }
-      ++r.backtracks;
       ++variant[back];
       for (int j = back + 1; j < n; ++j) variant[j] = 0;
       if (settings_.progress)
@@ -291,6 +311,10 @@ class Planner {
         forward_kinematics(figure_, a + (b - a) * (static_cast<double>(s) / steps), state);
         if (world_.in_collision(state, world_.full_query())) {
           r.certified = false;
+          std::vector<Contact> contacts;
+          world_.in_collision_exact(state, world_.full_query(), &contacts);
+          certification_failure_ = "segment " + std::to_string(i) + " of " + std::to_string(r.trajectory.size() - 1) +
+                                   (contacts.empty() ? std::string() : ": " + world_.describe(contacts.front()));
           break;
         }
       }
@@ -319,6 +343,8 @@ class Planner {
   CollisionWorld world_;
   std::vector<GroupSpec> groups_;
   std::vector<ParameterizedPath> paths_;
+  std::string certification_failure_;
+  int resolution_ = 0;  ///< cells per axis of the current attempt
 };
 
 }  // namespace
