@@ -22,7 +22,8 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 bench: build
-	$(BUILD)/bench/anthroplan_bench --benchmark_min_time=0.5
+	$(BUILD)/bench/anthroplan_bench --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+	$(BUILD)/bench/anthroplan_planner_bench
 
 clean:
 	rm -rf $(BUILD)

@@ -1,0 +1,49 @@
+// Plan time for every shipped problem and Cspace cells classified per second (make bench). Each problem is
+// planned with the default settings (regions, eager, 32 cells per axis) and with lazy cell search.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "planner/planner.h"
+
+namespace anthroplan::bench {
+namespace {
+
+void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
+  const Problem problem = load_problem(path);
+  PlannerSettings settings;
+  if (lazy) {
+    settings.search.search = GroupSearchSettings::Search::cells;
+    settings.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  }
+  double cells = 0, cspace_s = 0;
+  bool solved = true;
+  for (auto _ : st) {
+    const PlanResult r = plan(problem, settings);
+    cells += static_cast<double>(r.cells);
+    cspace_s += r.time_cspace_s;
+    solved = solved && r.status == "solved" && r.certified;
+  }
+  st.counters["cells_per_s"] = cspace_s > 0 ? cells / cspace_s : 0;
+  st.counters["cells"] = cells / static_cast<double>(st.iterations());
+  st.counters["solved"] = solved ? 1 : 0;
+}
+
+const int registered = [] {
+  std::vector<std::filesystem::path> problems;
+  for (const auto& e : std::filesystem::directory_iterator(ANTHROPLAN_DATA_DIR "/problems"))
+    if (e.path().extension() == ".yaml") problems.push_back(e.path());
+  std::sort(problems.begin(), problems.end());
+  for (const auto& p : problems)
+    for (bool lazy : {false, true})
+      benchmark::RegisterBenchmark(("BM_Plan/" + p.stem().string() + (lazy ? "/lazy_cells" : "/eager_regions")).c_str(),
+                                   [p, lazy](benchmark::State& st) { plan_problem(st, p.string(), lazy); })
+          ->Iterations(1)
+          ->Repetitions(5)
+          ->ReportAggregatesOnly(true)
+          ->Unit(benchmark::kMillisecond);
+  return 0;
+}();
+
+}  // namespace
+}  // namespace anthroplan::bench
