@@ -1,7 +1,10 @@
 #include "collision/sphere_cover.h"
 
+#include "geometry/exact_geometry.h"
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace anthroplan {
 
@@ -17,33 +20,11 @@ Sphere bounding_sphere(const std::vector<Vec3>& points) {
 
 namespace {
 
-/// Number of triangles of `mesh` that the ray p + t·dir, t > 0, crosses (Moller-Trumbore).
-int ray_crossings(const TriangleMesh& mesh, const Vec3& p, const Vec3& dir) {
-  int crossings = 0;
-  for (const auto& t : mesh.triangles) {
-    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const Vec3 e1 = b - a, e2 = c - a, h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14) continue;
-    const Vec3 s = p - a;
-    const double u = s.dot(h) / det;
-    if (u < 0 || u > 1) continue;
-    const Vec3 q = s.cross(e1);
-    const double v = dir.dot(q) / det;
-    if (v < 0 || u + v > 1) continue;
-    if (e2.dot(q) / det > 0) ++crossings;
-  }
-  return crossings;
-}
-
-/// True when p is certainly at distance > reach from the solid `mesh` (false when unsure).
-bool certainly_far(const TriangleMesh& mesh, bool closed, const Vec3& p, double reach) {
+/// True when p is certainly at distance > reach from the solid `mesh` (false when unsure): far from its
+/// surface, and — for a closed mesh — outside it by CGAL's exact inside test.
+bool certainly_far(const TriangleMesh& mesh, const ExactMesh* exact, const Vec3& p, double reach) {
   if (surface_distance(mesh, p) <= reach) return false;
-  if (!closed) return true;  // no interior: the surface is all there is
-  // p is far from the surface: deep inside or outside. Two skew rays must both have even parity to call it
-  // outside (a ray grazing an edge can miscount; disagreement keeps the cell, which is only less tight).
-  return ray_crossings(mesh, p, Vec3(0.5773, 0.5774, 0.5775).normalized()) % 2 == 0 &&
-         ray_crossings(mesh, p, Vec3(-0.31, 0.83, -0.47).normalized()) % 2 == 0;
+  return !(exact && exact->closed() && exact->contains(p));
 }
 
 }  // namespace
@@ -57,6 +38,7 @@ void SphereCover::append(const SphereCover& other, const Pose& X_AB) {
 }
 
 SphereCover cover_with_spheres(const TriangleMesh& polyhedron, bool closed, double cell_m) {
+  const std::unique_ptr<ExactMesh> exact = closed ? std::make_unique<ExactMesh>(polyhedron) : nullptr;
   const Aabb box = polyhedron.bounds();
   const Vec3 extent = box.hi - box.lo;
   int n[3];
@@ -72,13 +54,13 @@ SphereCover cover_with_spheres(const TriangleMesh& polyhedron, bool closed, doub
       for (int k = 0; k < n[2]; ++k) {
         const Vec3 c = box.lo + Vec3((i + 0.5) * cell.x(), (j + 0.5) * cell.y(), (k + 0.5) * cell.z());
         // The cell lies within `radius` of its centre: it misses the solid when the centre is farther.
-        if (certainly_far(polyhedron, closed, c, radius)) continue;
+        if (certainly_far(polyhedron, exact.get(), c, radius)) continue;
         cover.spheres.push_back({c, radius});
         std::vector<Sphere> octants;
         for (int o = 0; o < 8; ++o) {
           const Vec3 q = c + 0.25 * Vec3((o & 1) ? cell.x() : -cell.x(), (o & 2) ? cell.y() : -cell.y(),
                                          (o & 4) ? cell.z() : -cell.z());
-          if (!certainly_far(polyhedron, closed, q, 0.5 * radius)) octants.push_back({q, 0.5 * radius});
+          if (!certainly_far(polyhedron, exact.get(), q, 0.5 * radius)) octants.push_back({q, 0.5 * radius});
         }
         cover.children.push_back(std::move(octants));
       }
