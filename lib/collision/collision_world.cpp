@@ -267,10 +267,10 @@ bool CollisionWorld::in_collision_exact(const FigureState& state, const Collisio
 bool CollisionWorld::link_env_conservative(const FigureState& state, int link) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) > g.bound_B.radius) return true;
+  if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius)) return true;
   return cover_clear(g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_WB, s.center);
-    return env_->distance_lower_bound(c) > s.radius || env_->signed_distance(c, s.radius) > s.radius;
+    return env_->clear_of(c, s.radius) || env_->signed_distance(c, s.radius) > s.radius;
   });
 }
 
@@ -287,7 +287,7 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   const EnvironmentGeometry& field = link_field(large);
   return cover_clear(small_g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_LS, s.center);
-    return field.distance_lower_bound(c) > s.radius || field.signed_distance(c, s.radius) > s.radius;
+    return field.clear_of(c, s.radius) || field.signed_distance(c, s.radius) > s.radius;
   });
 }
 
@@ -311,7 +311,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
   checks_.fetch_add(1, std::memory_order_relaxed);
   for (const auto& bc : query.env_bodies_) {
     const Sphere& bb = body_bound_[bc.body];
-    if (env_->distance_lower_bound(transform_point(state.X_WB[bc.body], bb.center)) > bb.radius) continue;
+    if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) continue;
     for (int l : bc.links) {
       if (link_env_conservative(state, l)) continue;
       if (!fallback || link_env_certain(state, l)) return true;
@@ -330,7 +330,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     const EnvironmentGeometry& other_field = body_field(bp.other);
     for (const auto& group : bp.groups) {
       const Sphere& lb = links_[group.link].bound_B;
-      if (other_field.distance_lower_bound(transform_point(X_OM, lb.center)) > lb.radius) continue;
+      if (other_field.clear_of(transform_point(X_OM, lb.center), lb.radius)) continue;
       for (int b : group.others) {
         if (link_pair_conservative(state, group.link, b)) continue;
         if (!fallback || link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link)) return true;

@@ -126,7 +126,7 @@ struct EnvironmentGeometry::Embree {
 struct EnvironmentGeometry::Field {
   static constexpr int kBrick = 8;
   Vec3 origin;
-  double h = 0;
+  double h = 0, inv_h = 0;
   int n[3] = {0, 0, 0};
   int nb[3] = {0, 0, 0};
   std::unique_ptr<std::once_flag[]> once;
@@ -224,6 +224,7 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
 }
 
 void EnvironmentGeometry::build_field() const {
+  if (field_ready_.load(std::memory_order_acquire)) return;
   std::call_once(field_once_, [this] {
     auto f = std::make_unique<Field>();
     if (!bounds_.empty()) {
@@ -238,6 +239,7 @@ void EnvironmentGeometry::build_field() const {
       while (count(h) > settings_.max_nodes) h *= 1.1;
       f->origin = lo;
       f->h = h;
+      f->inv_h = 1.0 / h;
       size_t bricks = 1;
       for (int k = 0; k < 3; ++k) {
         f->n[k] = static_cast<int>(std::ceil(extent[k] / h)) + 1;
@@ -250,6 +252,7 @@ void EnvironmentGeometry::build_field() const {
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
     }
     field_ = std::move(f);
+    field_ready_.store(true, std::memory_order_release);
   });
 }
 
@@ -284,10 +287,10 @@ const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const 
   build_field();
   const Field& f = *field_;
   if (f.empty()) return nullptr;
-  const Vec3 u = (p - f.origin) / f.h;
-  const int x = static_cast<int>(std::floor(u.x() + 0.5)), y = static_cast<int>(std::floor(u.y() + 0.5)),
-            z = static_cast<int>(std::floor(u.z() + 0.5));
-  if (x < 0 || y < 0 || z < 0 || x >= f.n[0] || y >= f.n[1] || z >= f.n[2]) return nullptr;
+  const Vec3 u = (p - f.origin) * f.inv_h + Vec3::Constant(0.5);
+  // In the grid u >= 0, so truncation rounds to the nearest node.
+  if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < f.n[0] && u.y() < f.n[1] && u.z() < f.n[2])) return nullptr;
+  const int x = static_cast<int>(u.x()), y = static_cast<int>(u.y()), z = static_cast<int>(u.z());
   node = f.origin + f.h * Vec3(x, y, z);
   return field_value(x, y, z);
 }
@@ -300,6 +303,14 @@ double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
   // upper bound) and lowers those above +cap (no longer one): saturated nodes bound nothing from above.
   if (*v >= settings_.cap_m - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
   return *v + 2 * kFieldSlack_m + (p - node).norm();
+}
+
+bool EnvironmentGeometry::clear_of(const Vec3& p, double r) const {
+  Vec3 node;
+  const float* v = nearest_node(p, node);
+  if (!v) return field_->empty() || box_distance(bounds_, p) > r;
+  const double margin = *v - r;  // clear when value - |p - node| > r
+  return margin > 0 && margin * margin > (p - node).squaredNorm();
 }
 
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {

@@ -3,6 +3,7 @@
 /// CGAL meshes, an Embree scene for point (and later ray) queries, and a distance field computed lazily in
 /// bricks. Frame: world W. Lengths in metres. Thread-safe after construction (each brick is computed once,
 /// on first use).
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -65,6 +66,9 @@ class EnvironmentGeometry {
   /// distance is 1-Lipschitz). Beyond the grid, the distance to the obstacles' bounding box.
   double distance_lower_bound(const Vec3& p) const;
 
+  /// distance_lower_bound(p) > r, without a square root.
+  bool clear_of(const Vec3& p, double r) const;
+
   /// An upper bound of signed_distance(p) from the field: the nearest node's value plus the distance to it;
   /// +infinity beyond the grid and at saturated nodes. A negative answer proves p inside an obstacle.
   double distance_upper_bound(const Vec3& p) const;
@@ -88,6 +92,7 @@ class EnvironmentGeometry {
   std::unique_ptr<Embree> embree_;
   mutable std::unique_ptr<Field> field_;
   mutable std::once_flag field_once_;
+  mutable std::atomic<bool> field_ready_{false};
 };
 
 }  // namespace anthroplan
