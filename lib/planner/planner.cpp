@@ -131,6 +131,45 @@ class Planner {
     return axes;
   }
 
+  /// With lookahead, group k-1 planned assuming group k's joints on the straight start-goal line at
+  /// k-1's own progress (its axis-0 value, or for a first group its progress towards its goal). When that
+  /// assumed motion is free at 4 x resolution samples along t, it is group k's path: no grid needed.
+  template <class Test>
+  bool follow_lookahead(int k, const std::vector<double>& from, const std::vector<double>& to, const Test& forbidden,
+                        GroupSearchResult& out) const {
+    const GroupSpec& prev = groups_[k - 1];
+    const int samples = 4 * std::max(2, resolution_);
+    std::vector<std::vector<double>> path;
+    for (int i = 0; i <= samples; ++i) {
+      const double t = static_cast<double>(i) / samples;
+      const std::vector<double> pp = paths_[k - 1].at(t);
+      double u;
+      if (prev.has_parameter) {
+        u = std::clamp(pp[0], 0.0, 1.0);
+      } else {
+        double to_start = 0, to_goal = 0;
+        for (size_t j = 0; j < prev.dofs.size(); ++j) {
+          const int d = prev.dofs[j];
+          const double span = std::max(1e-9, figure_.upper(d) - figure_.lower(d));
+          to_start += std::pow((pp[j] - problem_.start[d]) / span, 2);
+          to_goal += std::pow((pp[j] - problem_.goal[d]) / span, 2);
+        }
+        u = std::sqrt(to_start) + std::sqrt(to_goal) > 0 ? std::sqrt(to_start) / (std::sqrt(to_start) + std::sqrt(to_goal)) : 0.0;
+      }
+      std::vector<double> p{t};
+      for (size_t j = 1; j < from.size(); ++j) p.push_back(from[j] + u * (to[j] - from[j]));
+      if (i > 0 && i < samples && forbidden(p)) return false;
+      path.push_back(std::move(p));
+    }
+    path.front() = from;
+    path.back() = to;
+    out = GroupSearchResult{};
+    out.found = true;
+    out.path = std::move(path);
+    out.clearance_cells_used = 0;
+    return true;
+  }
+
   /// Writes into q the DOFs of groups 0..k at parameter t of group k.
   void playback(int k, double t, Eigen::VectorXd& q) const {
     for (; k >= 0; --k) {
@@ -186,25 +225,6 @@ class Planner {
                                                                              : GroupSearchSettings::Search::regions;
       if (v == 3) s.clearance_cells = 0;
       CspaceGrid grid(axes_of(g));
-      const CollisionQuery query = query_for(k, lookahead);
-      const Eigen::VectorXd start = problem_.start;
-      std::vector<char> later(figure_.dof_count(), 0);
-      for (size_t j = k + 1; j < groups_.size(); ++j)
-        for (int d : groups_[j].dofs) later[d] = 1;
-      auto forbidden = [&](const std::vector<double>& p) {
-        Eigen::VectorXd q = start;
-        const int off = g.has_parameter ? 1 : 0;
-        if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
-          const double u = g.has_parameter ? std::clamp(p[0], 0.0, 1.0) : 0.0;
-          for (int d = 0; d < figure_.dof_count(); ++d)
-            if (later[d]) q[d] = problem_.start[d] + u * (problem_.goal[d] - problem_.start[d]);
-        }
-        if (g.has_parameter) playback(k - 1, p[0], q);
-        for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
-        FigureState state;
-        forward_kinematics(figure_, q, state);
-        return world_.in_collision(state, query);
-      };
       std::vector<double> from, to;
       if (g.has_parameter) {
         from.push_back(0.0);
@@ -214,13 +234,46 @@ class Planner {
         from.push_back(problem_.start[d]);
         to.push_back(problem_.goal[d]);
       }
+      const CollisionQuery query = query_for(k, lookahead);
+      const Eigen::VectorXd start = problem_.start;
+      std::vector<char> later(figure_.dof_count(), 0);
+      for (size_t j = k + 1; j < groups_.size(); ++j)
+        for (int d : groups_[j].dofs) later[d] = 1;
+      auto forbidden = [&](const std::vector<double>& p) {
+        Eigen::VectorXd q = start;
+        const int off = g.has_parameter ? 1 : 0;
+        if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
+          // (the first group has none: there, its own progress from its start towards its goal)
+          double u = 0.0;
+          if (g.has_parameter) {
+            u = std::clamp(p[0], 0.0, 1.0);
+          } else {
+            double to_start = 0, to_goal = 0;
+            for (size_t i = 0; i < g.dofs.size(); ++i) {
+              const double span = std::max(1e-9, figure_.upper(g.dofs[i]) - figure_.lower(g.dofs[i]));
+              to_start += std::pow((p[i] - from[i]) / span, 2);
+              to_goal += std::pow((p[i] - to[i]) / span, 2);
+            }
+            to_start = std::sqrt(to_start);
+            to_goal = std::sqrt(to_goal);
+            u = to_start + to_goal > 0 ? to_start / (to_start + to_goal) : 0.0;
+          }
+          for (int d = 0; d < figure_.dof_count(); ++d)
+            if (later[d]) q[d] = problem_.start[d] + u * (problem_.goal[d] - problem_.start[d]);
+        }
+        if (g.has_parameter) playback(k - 1, p[0], q);
+        for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
+        FigureState state;
+        forward_kinematics(figure_, q, state);
+        return world_.in_collision(state, query);
+      };
       const auto tc = Clock::now();
       GroupSearchResult found;
       if (!g.has_parameter && from == to) {  // the first group does not move: its start is its path
         found.found = true;
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
-      } else {
+      } else if (!(lookahead && g.has_parameter && follow_lookahead(k, from, to, forbidden, found))) {
         found = search_group(grid, from, to, forbidden, s);
       }
       r.time_cspace_s += seconds_since(tc);
