@@ -131,6 +131,23 @@ class Planner {
     return axes;
   }
 
+  /// How far a point of group g's Cspace is along the motion, in [0, 1], for lookahead: its parameter, or
+  /// for a group without one its distance from its start over the sum of its distances from start and goal
+  /// (joints scaled by their ranges).
+  double progress(const GroupSpec& g, const std::vector<double>& p) const {
+    if (g.has_parameter) return std::clamp(p[0], 0.0, 1.0);
+    double to_start = 0, to_goal = 0;
+    for (size_t i = 0; i < g.dofs.size(); ++i) {
+      const int d = g.dofs[i];
+      const double span = std::max(1e-9, figure_.upper(d) - figure_.lower(d));
+      to_start += std::pow((p[i] - problem_.start[d]) / span, 2);
+      to_goal += std::pow((p[i] - problem_.goal[d]) / span, 2);
+    }
+    to_start = std::sqrt(to_start);
+    to_goal = std::sqrt(to_goal);
+    return to_start + to_goal > 0 ? to_start / (to_start + to_goal) : 0.0;
+  }
+
   /// With lookahead, group k-1 planned assuming group k's joints on the straight start-goal line at
   /// k-1's own progress (its axis-0 value, or for a first group its progress towards its goal). When that
   /// assumed motion is free at 4 x resolution samples along t, it is group k's path: no grid needed.
@@ -142,20 +159,7 @@ class Planner {
     std::vector<std::vector<double>> path;
     for (int i = 0; i <= samples; ++i) {
       const double t = static_cast<double>(i) / samples;
-      const std::vector<double> pp = paths_[k - 1].at(t);
-      double u;
-      if (prev.has_parameter) {
-        u = std::clamp(pp[0], 0.0, 1.0);
-      } else {
-        double to_start = 0, to_goal = 0;
-        for (size_t j = 0; j < prev.dofs.size(); ++j) {
-          const int d = prev.dofs[j];
-          const double span = std::max(1e-9, figure_.upper(d) - figure_.lower(d));
-          to_start += std::pow((pp[j] - problem_.start[d]) / span, 2);
-          to_goal += std::pow((pp[j] - problem_.goal[d]) / span, 2);
-        }
-        u = std::sqrt(to_start) + std::sqrt(to_goal) > 0 ? std::sqrt(to_start) / (std::sqrt(to_start) + std::sqrt(to_goal)) : 0.0;
-      }
+      const double u = progress(prev, paths_[k - 1].at(t));
       std::vector<double> p{t};
       for (size_t j = 1; j < from.size(); ++j) p.push_back(from[j] + u * (to[j] - from[j]));
       if (i > 0 && i < samples && forbidden(p)) return false;
@@ -244,20 +248,7 @@ class Planner {
         const int off = g.has_parameter ? 1 : 0;
         if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
           // (the first group has none: there, its own progress from its start towards its goal)
-          double u = 0.0;
-          if (g.has_parameter) {
-            u = std::clamp(p[0], 0.0, 1.0);
-          } else {
-            double to_start = 0, to_goal = 0;
-            for (size_t i = 0; i < g.dofs.size(); ++i) {
-              const double span = std::max(1e-9, figure_.upper(g.dofs[i]) - figure_.lower(g.dofs[i]));
-              to_start += std::pow((p[i] - from[i]) / span, 2);
-              to_goal += std::pow((p[i] - to[i]) / span, 2);
-            }
-            to_start = std::sqrt(to_start);
-            to_goal = std::sqrt(to_goal);
-            u = to_start + to_goal > 0 ? to_start / (to_start + to_goal) : 0.0;
-          }
+          const double u = progress(g, p);
           for (int d = 0; d < figure_.dof_count(); ++d)
             if (later[d]) q[d] = problem_.start[d] + u * (problem_.goal[d] - problem_.start[d]);
         }
