@@ -21,7 +21,7 @@ void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
   for (auto _ : st) {
     const PlanResult r = plan(problem, settings);
     cells += static_cast<double>(r.cells);
-    cspace_s += r.time_cspace_s;
+    cspace_s += r.time_cspace_s + r.time_search_s;
     solved = solved && r.status == "solved" && r.certified;
   }
   st.counters["cells_per_s"] = cspace_s > 0 ? cells / cspace_s : 0;

@@ -1,6 +1,7 @@
 #include "cspace/group_search.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -283,10 +284,19 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
   const int64_t s = grid.cell_of(start), g = grid.cell_of(goal);
   grid.pin(start);
   grid.pin(goal);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   if (!lazy) {
     grid.classify_all(forbidden, settings.threads);
     grid.compute_distance_transform();
   }
+  const auto t1 = Clock::now();
+  result.classify_s = std::chrono::duration<double>(t1 - t0).count();
+  struct SearchTimer {  // charges the rest of this call to the search
+    GroupSearchResult& r;
+    Clock::time_point start;
+    ~SearchTimer() { r.search_s = std::chrono::duration<double>(Clock::now() - start).count(); }
+  } timer{result, t1};
   std::ostringstream res;
   for (int a = 0; a < grid.dims(); ++a) res << (a ? "x" : "") << grid.axes()[a].cells;
   if (grid.forbidden(s, forbidden)) {

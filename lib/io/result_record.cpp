@@ -110,8 +110,8 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("times_s").begin_object();
   j.key("total").value(r.time_total_s);
   j.key("cspace").value(r.time_cspace_s);
-  j.key("search").value(0.0);
-  j.key("smoothing").value(0.0);
+  j.key("search").value(r.time_search_s);
+  j.key("smoothing").value(0.0);  // no smoothing stage yet
   j.key("certify").value(r.time_certify_s);
   j.end_object();
   j.key("counts").begin_object();

@@ -258,7 +258,7 @@ class Planner {
         forward_kinematics(figure_, q, state);
         return world_.in_collision(state, query);
       };
-      const auto tc = Clock::now();
+      const auto tg = Clock::now();
       GroupSearchResult found;
       if (!g.has_parameter && from == to) {  // the first group does not move: its start is its path
         found.found = true;
@@ -267,7 +267,9 @@ class Planner {
       } else if (!(lookahead && g.has_parameter && follow_lookahead(k, from, to, forbidden, found))) {
         found = search_group(grid, from, to, forbidden, s);
       }
-      r.time_cspace_s += seconds_since(tc);
+      // Eager classification is the Cspace time; the rest (searches, lazy cells, the lookahead check) search.
+      r.time_cspace_s += found.classify_s;
+      r.time_search_s += seconds_since(tg) - found.classify_s;
       r.cells += grid.classified();
       if (found.found) {
         GroupOutcome out;

@@ -49,7 +49,7 @@ struct PlanResult {
   std::vector<Eigen::VectorXd> trajectory;  ///< start first, goal last
   bool certified = false;
   double certified_max_step = 0.0;
-  double time_total_s = 0, time_cspace_s = 0, time_certify_s = 0;
+  double time_total_s = 0, time_cspace_s = 0, time_search_s = 0, time_certify_s = 0;  ///< cspace: eager classification
   uint64_t collision_checks = 0;
   int64_t cells = 0;
   int regions = 0, backtracks = 0;
