@@ -290,13 +290,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     grid.classify_all(forbidden, settings.threads);
     grid.compute_distance_transform();
   }
-  const auto t1 = Clock::now();
-  result.classify_s = std::chrono::duration<double>(t1 - t0).count();
-  struct SearchTimer {  // charges the rest of this call to the search
-    GroupSearchResult& r;
-    Clock::time_point start;
-    ~SearchTimer() { r.search_s = std::chrono::duration<double>(Clock::now() - start).count(); }
-  } timer{result, t1};
+  result.classify_s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::ostringstream res;
   for (int a = 0; a < grid.dims(); ++a) res << (a ? "x" : "") << grid.axes()[a].cells;
   if (grid.forbidden(s, forbidden)) {

@@ -33,7 +33,6 @@ struct GroupSearchResult {
   std::vector<int> region_sequence;       ///< regions the path passes through, in order
   std::string failure;                    ///< why, when not found
   double classify_s = 0.0;                ///< eager classification and distance transform (s)
-  double search_s = 0.0;                  ///< the searches, lazy classification included (s)
 };
 
 /// Plans from `start` to `goal` (Cspace points, inside the grid) in `grid`, classifying cells with
