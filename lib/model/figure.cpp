@@ -8,7 +8,7 @@
 namespace anthroplan {
 
 Figure::Figure(std::string name, std::vector<Link> links, std::vector<Body> bodies, std::vector<Joint> joints,
-               const std::vector<std::pair<std::string, std::string>>& disabled_pairs, const std::string& source)
+               const std::vector<std::pair<std::string, std::string>>& disabled_pairs)
     : name_(std::move(name)), links_(std::move(links)), bodies_(std::move(bodies)), joints_(std::move(joints)) {
   for (size_t j = 0; j < joints_.size(); ++j) {
     Joint& J = joints_[j];
@@ -55,7 +55,6 @@ Figure::Figure(std::string name, std::vector<Link> links, std::vector<Body> bodi
     ++srdf_disabled_count_;
     pair_enabled_[a * nl + b] = pair_enabled_[b * nl + a] = 0;
   }
-  (void)source;
 }
 
 int Figure::find_dof(const std::string& name) const {

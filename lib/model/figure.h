@@ -53,9 +53,9 @@ struct BaseSpec {
 class Figure {
  public:
   /// Assembles a figure. `joints` in depth-first order (a parent body's joint before its children's);
-  /// `disabled_pairs` from the SRDF (link names). @throws InputError on inconsistent input.
+  /// `disabled_pairs` from the SRDF (link names; pairs naming other links are skipped).
   Figure(std::string name, std::vector<Link> links, std::vector<Body> bodies, std::vector<Joint> joints,
-         const std::vector<std::pair<std::string, std::string>>& disabled_pairs, const std::string& source);
+         const std::vector<std::pair<std::string, std::string>>& disabled_pairs);
 
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }

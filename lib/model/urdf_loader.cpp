@@ -389,7 +389,7 @@ Figure load_figure(const FigureSource& source) {
 
   std::vector<std::pair<std::string, std::string>> disabled;
   if (!source.srdf_path.empty()) disabled = read_srdf(source.srdf_path);
-  return Figure(model->getName(), std::move(links), std::move(bodies), std::move(joints), disabled, path);
+  return Figure(model->getName(), std::move(links), std::move(bodies), std::move(joints), disabled);
 }
 
 }  // namespace anthroplan
