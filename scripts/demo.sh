@@ -57,9 +57,10 @@ for p in "$root"/data/problems/*.yaml; do
 import json, sys
 r = json.load(open(sys.argv[1]))
 m = r["metrics"]
+fmt = lambda v, f: "-" if v is None else format(v, f)
 print(f"| {sys.argv[2]} | {r['status']} | {m['certified']} | {r['times_s']['total']:.2f} | "
-      f"{len(r['joint_trajectory']['points'])} | {r['counts']['backtracks']} | {m['length_rad']:.2f} | "
-      f"{(m['min_clearance_m'] if m['min_clearance_m'] is not None else float('nan')):.4f} |")
+      f"{len(r['joint_trajectory']['points'])} | {r['counts']['backtracks']} | {fmt(m['length_rad'], '.2f')} | "
+      f"{fmt(m['min_clearance_m'], '.4f')} |")
 PY
   else
     echo "| $name | error (exit $rc) | | | | | | |" >> "$summary"

@@ -121,9 +121,13 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("backtracks").value(r.backtracks);
   j.end_object();
   j.key("metrics").begin_object();
-  j.key("length_rad").value(r.length);
-  j.key("min_clearance_m").value(r.min_clearance_m);
-  j.key("mean_clearance_m").value(r.mean_clearance_m);
+  const bool solved = r.status == "solved";  // an unsolved run has no trajectory to measure: null
+  j.key("length_rad");
+  solved ? j.value(r.length) : j.null();
+  j.key("min_clearance_m");
+  solved ? j.value(r.min_clearance_m) : j.null();
+  j.key("mean_clearance_m");
+  solved ? j.value(r.mean_clearance_m) : j.null();
   j.key("jerk").null();
   j.key("certified").value(r.certified);
   j.key("certified_max_step_rad").value(r.certified_max_step);
