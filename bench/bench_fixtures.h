@@ -17,12 +17,6 @@ struct Scenario {
   std::vector<Eigen::VectorXd> valid;   ///< uniform, kept when collision-free (exact)
 };
 
-inline Eigen::VectorXd random_configuration(const Figure& f, Rng& rng) {
-  Eigen::VectorXd q(f.dof_count());
-  for (int i = 0; i < f.dof_count(); ++i) q[i] = rng.uniform(f.lower(i), f.upper(i));
-  return q;
-}
-
 inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
   Scenario s;
   s.problem = std::move(problem);
@@ -31,7 +25,7 @@ inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
   Rng rng(seed);
   FigureState state;
   while (static_cast<int>(s.random.size()) < count || static_cast<int>(s.valid.size()) < count) {
-    Eigen::VectorXd q = random_configuration(*s.problem.figure, rng);
+    Eigen::VectorXd q = s.problem.figure->random_configuration(rng);
     forward_kinematics(*s.problem.figure, q, state);
     const bool free = !s.world->in_collision_exact(state, s.world->full_query());
     if (static_cast<int>(s.random.size()) < count) s.random.push_back(q);

@@ -41,10 +41,4 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline Eigen::VectorXd random_configuration(const Figure& f, Rng& rng) {
-  Eigen::VectorXd q(f.dof_count());
-  for (int i = 0; i < f.dof_count(); ++i) q[i] = rng.uniform(f.lower(i), f.upper(i));
-  return q;
-}
-
 }  // namespace anthroplan::test

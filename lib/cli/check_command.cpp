@@ -72,14 +72,8 @@ bool report_state(const char* label, const Eigen::VectorXd& q, const CollisionWo
   std::cout << std::left << std::setw(8) << label << (valid ? "valid" : "INVALID") << "\n";
   for (const auto& p : problems) std::cout << "  outside limits: " << p << "\n";
   for (const auto& c : contacts) std::cout << "  in collision: " << world.describe(c) << "\n";
-  DistanceBound clearance{1e300, 1e300};
   int nearest = -1;
-  for (int link : world.full_query().environment_links()) {
-    const DistanceBound b = world.link_clearance(state, link);
-    if (b.upper_m < clearance.upper_m) nearest = link;
-    clearance.lower_m = std::min(clearance.lower_m, b.lower_m);
-    clearance.upper_m = std::min(clearance.upper_m, b.upper_m);
-  }
+  const DistanceBound clearance = world.clearance(state, world.full_query(), 5e-4, 4000, &nearest);
   if (nearest >= 0 && std::isfinite(clearance.upper_m)) {
     std::cout << std::fixed << std::setprecision(4) << "  clearance " << std::max(0.0, clearance.lower_m)
               << " m (exact distance within [" << clearance.lower_m << ", " << clearance.upper_m << "] m; nearest link "

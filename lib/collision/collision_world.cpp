@@ -419,7 +419,7 @@ double CollisionWorld::sphere_lower_bound(const FigureState& state, int link) co
 }
 
 DistanceBound CollisionWorld::clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m,
-                                        int budget) const {
+                                        int budget, int* nearest_link) const {
   // Links in order of their cheap sphere bound; a link whose bound is above the best upper bound so far
   // cannot be the nearest, and the lower bounds of those refined already bound the minimum.
   std::vector<std::pair<double, int>> order;
@@ -427,9 +427,11 @@ DistanceBound CollisionWorld::clearance(const FigureState& state, const Collisio
     if (!links_[l].empty()) order.emplace_back(sphere_lower_bound(state, l), l);
   std::sort(order.begin(), order.end());
   DistanceBound out{kInf, kInf};
+  if (nearest_link) *nearest_link = -1;
   for (const auto& [bound, l] : order) {
     if (bound >= out.upper_m) break;
     const DistanceBound b = link_clearance(state, l, tolerance_m, budget);
+    if (nearest_link && b.upper_m < out.upper_m) *nearest_link = l;
     out.lower_m = std::min(out.lower_m, b.lower_m);
     out.upper_m = std::min(out.upper_m, b.upper_m);
   }

@@ -95,8 +95,9 @@ class CollisionWorld {
                                int budget = 4000) const;
   /// The distance between the query's environment links and the environment, as an interval holding the
   /// exact value (the smallest link_clearance; links that cannot be the nearest are not refined).
+  /// With `nearest_link`, also the link with the smallest upper bound (-1 when none).
   DistanceBound clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m = 5e-4,
-                          int budget = 4000) const;
+                          int budget = 4000, int* nearest_link = nullptr) const;
   /// The sphere-cover lower bound of a link's distance to the environment (exact point distances). O(spheres).
   double sphere_lower_bound(const FigureState& state, int link) const;
   /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.

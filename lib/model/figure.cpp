@@ -84,6 +84,12 @@ Eigen::VectorXd Figure::neutral_configuration() const {
   return q;
 }
 
+Eigen::VectorXd Figure::random_configuration(Rng& rng) const {
+  Eigen::VectorXd q(dof_count());
+  for (int i = 0; i < dof_count(); ++i) q[i] = rng.uniform(lower(i), upper(i));
+  return q;
+}
+
 bool Figure::within_limits(const Eigen::VectorXd& q, double tol) const {
   if (q.size() != dof_count()) return false;
   for (int i = 0; i < dof_count(); ++i)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/pose.h"
+#include "core/rng.h"
 #include "geometry/shape.h"
 
 namespace anthroplan {
@@ -86,6 +87,8 @@ class Figure {
 
   /// The configuration with every DOF at 0 clamped into its limits.
   Eigen::VectorXd neutral_configuration() const;
+  /// A configuration drawn uniformly within the joint limits.
+  Eigen::VectorXd random_configuration(Rng& rng) const;
   /// True when every DOF of q lies within its limits (+- tol).
   bool within_limits(const Eigen::VectorXd& q, double tol = 1e-9) const;
 

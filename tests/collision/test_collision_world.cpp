@@ -128,7 +128,7 @@ void expect_bounds_hold(const CollisionWorld& world, int wanted, uint64_t seed) 
   FigureState state;
   std::vector<double> widths;
   for (int tries = 0; static_cast<int>(widths.size()) < wanted && tries < 50 * wanted; ++tries) {
-    forward_kinematics(f, test::random_configuration(f, rng), state);
+    forward_kinematics(f, f.random_configuration(rng), state);
     if (world.in_collision_exact(state, world.full_query())) continue;
     for (int link : world.full_query().environment_links()) {
       const DistanceBound b = world.link_clearance(state, link);

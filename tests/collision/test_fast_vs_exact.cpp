@@ -34,7 +34,7 @@ Tally sweep(const CollisionWorld& world, int uniform, int boundary_pairs, uint64
   Tally t;
   std::vector<Eigen::VectorXd> free_qs, hit_qs;
   for (int i = 0; i < uniform; ++i) {
-    const Eigen::VectorXd q = test::random_configuration(f, rng);
+    const Eigen::VectorXd q = f.random_configuration(rng);
     compare(world, q, state, t);
     forward_kinematics(f, q, state);
     (world.in_collision_exact(state, world.full_query()) ? hit_qs : free_qs).push_back(q);

@@ -87,7 +87,7 @@ void expect_jacobians_match(const Figure& f, uint64_t seed) {
   Rng rng(seed);
   FigureState state;
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::VectorXd q = test::random_configuration(f, rng);
+    const Eigen::VectorXd q = f.random_configuration(rng);
     forward_kinematics(f, q, state);
     for (size_t l = 0; l < f.links().size(); l += 3) {
       const Vec3 p_L(rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1));
