@@ -36,7 +36,8 @@ target_link_libraries(anthroplan_model PUBLIC anthroplan_geometry PRIVATE PkgCon
 
 # collision: the collision world; exact and fast queries, clearance (the only place that includes Embree).
 add_library(anthroplan_collision lib/collision/collision_world.cpp lib/collision/sphere_cover.cpp
-  lib/collision/environment_geometry.cpp)
+  lib/collision/environment_geometry.cpp
+  lib/collision/motion_bound.cpp lib/collision/path_certificate.cpp)
 target_link_libraries(anthroplan_collision PUBLIC anthroplan_model PRIVATE embree Threads::Threads)
 
 # scene: environments, planning-scene / request / problem YAML.
@@ -49,7 +50,7 @@ add_library(anthroplan_cspace lib/cspace/cspace_grid.cpp lib/cspace/group_search
 target_link_libraries(anthroplan_cspace PUBLIC anthroplan_core PRIVATE Threads::Threads)
 
 # planner: grouping scheme, sequential and control algorithms, parameter chain, playback, backtracking.
-add_library(anthroplan_planner lib/planner/grouping.cpp lib/planner/planner.cpp)
+add_library(anthroplan_planner lib/planner/grouping.cpp lib/planner/planner.cpp lib/planner/local_repair.cpp)
 target_link_libraries(anthroplan_planner PUBLIC anthroplan_scene anthroplan_cspace)
 
 # io: result records.

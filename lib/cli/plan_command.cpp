@@ -29,10 +29,13 @@ const char* kHelp =
     "  --branch-order A,B,...     default right_arm,left_arm,head,right_leg,left_leg\n"
     "  --backtracks N             backtracking budget (default 12)\n"
     "  --lookahead on|off         also check later groups' links on their straight start-goal line (default on)\n"
+    "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
+    "                             repaired locally by a seeded RRT-Connect (default on)\n"
+    "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"
     "  --time-limit S             seconds (default 60)\n"
-    "  --seed N                   recorded in the result (the planner is deterministic)\n"
+    "  --seed N                   seeds the local repair (default 1; same seed, same result)\n"
     "  --package-path DIR         where package:// meshes are looked up (repeatable)\n"
     "  --quiet                    no progress lines\n";
 
@@ -53,6 +56,15 @@ double to_double(const std::string& opt, const std::string& v) {
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || *end != '\0' || !std::isfinite(x)) throw std::invalid_argument(opt + " expects a number, got '" + v + "'");
   return x;
+}
+
+}  // namespace
+
+namespace {
+
+bool on_off(const std::string& option, const std::string& v) {
+  if (v != "on" && v != "off") throw std::invalid_argument(option + " expects on or off, not '" + v + "'");
+  return v == "on";
 }
 
 }  // namespace
@@ -102,11 +114,10 @@ int plan_command(const std::vector<std::string>& args) {
             throw std::invalid_argument("--branch-order: unknown branch '" + b + "' (right_arm, left_arm, head, right_leg, left_leg)");
           settings.grouping.branch_order.push_back(b);
         }
-      } else if (a == "--lookahead") {
-        const std::string v = value();
-        if (v != "on" && v != "off") throw std::invalid_argument("--lookahead expects on or off");
-        settings.lookahead = v == "on";
-      } else if (a == "--backtracks") settings.backtrack_budget = to_int(a, value());
+      } else if (a == "--lookahead") settings.lookahead = on_off(a, value());
+      else if (a == "--repair") settings.repair = on_off(a, value());
+      else if (a == "--block-classification") settings.block_classification = on_off(a, value());
+      else if (a == "--backtracks") settings.backtrack_budget = to_int(a, value());
       else if (a == "--certify-step") {
         settings.certify_step = to_double(a, value());
         if (!(settings.certify_step > 0)) throw std::invalid_argument("--certify-step must be positive");

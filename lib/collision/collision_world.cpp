@@ -38,6 +38,7 @@ struct CollisionWorld::LinkGeometry {
   SphereCover cover_B;                    // of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
+  std::vector<Vec3> hull_B;               // vertices of the convex hull of every polyhedron
   bool empty() const { return polyhedra_B.empty(); }
   std::vector<TriangleMesh> posed(const Pose& X_WB) const {
     std::vector<TriangleMesh> out;
@@ -78,6 +79,7 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     }
     if (points.empty()) continue;
     g.bound_B = bounding_sphere(points);
+    g.hull_B = convex_hull(points).vertices;
     for (const auto& m : g.polyhedra_B) {
       const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
       for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
@@ -445,6 +447,93 @@ double CollisionWorld::link_clearance_exact(const FigureState& state, int link) 
   for (const ObstaclePiece& piece : env_->pieces())
     for (size_t k = 0; k < posed.size(); ++k) best = std::min(best, piece.exact->distance(posed[k], g.closed[k]));
   return best;
+}
+
+// --- margins ----------------------------------------------------------------------------------------------
+
+bool CollisionWorld::has_geometry(int link) const { return !links_[link].empty(); }
+const Sphere& CollisionWorld::link_bound(int link) const { return links_[link].bound_B; }
+
+bool CollisionWorld::link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const {
+  const LinkGeometry& g = links_[link];
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
+  thread_local std::vector<Vec3> hull_W;
+  env_->nearby_pieces(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + any_m, hits);
+  hull_W.clear();
+  for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
+  for (const auto& h : hits) {
+    const ObstaclePiece& piece = env_->pieces()[h.piece];
+    if (!piece.convex || h.inside) return false;
+    bool separated = false;
+    for (const Eigen::Vector4d& pl : piece.planes) {
+      const Vec3 n = pl.head<3>();
+      // Displacement along n: |n_z| times the vertical bound plus |n_xy| times the bound in any direction.
+      const double nz = std::abs(n.z());
+      const double along = nz * vertical_m + std::sqrt(std::max(0.0, 1.0 - nz * nz)) * any_m;
+      double least = kInf;
+      for (const Vec3& v : hull_W) least = std::min(least, n.dot(v) - pl[3]);
+      if (least > along + 1e-9) {
+        separated = true;
+        break;
+      }
+    }
+    if (!separated) return false;
+  }
+  return true;
+}
+
+bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins,
+                              bool refine) const {
+  const std::vector<double>& margin_m = margins.any_m;
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  for (int l : query.env_links_) {
+    const LinkGeometry& g = links_[l];
+    if (g.empty()) continue;
+    const double m = margin_m[l];
+    if (m == 0.0) {  // a link that does not move: the collision test decides (exact answers)
+      if (link_env_conservative(state, l)) continue;
+      if (link_env_certain(state, l) || link_env_exact(state, l, nullptr, false)) return false;
+      continue;
+    }
+    const Pose& X_WB = state.X_WB[figure_.links()[l].body];
+    if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + m)) continue;
+    const bool spheres_clear = cover_clear(g.cover_B, [&](const Sphere& s) {
+      const Vec3 c = transform_point(X_WB, s.center);
+      const double r = s.radius + m;
+      return env_->clear_of(c, r) || env_->signed_distance(c, r) > r;
+    });
+    if (spheres_clear) continue;
+    if (link_env_separated(state, l, m, std::min(m, margins.vertical_m[l]))) continue;
+    // Refine only as far as needed to decide "farther than m".
+    if (!refine || !(link_clearance(state, l, std::max(1e-4, 0.05 * m), 400).lower_m > m)) return false;
+  }
+  for (auto [a, b] : query.self_pairs_) {
+    const LinkGeometry &ga = links_[a], &gb = links_[b];
+    if (ga.empty() || gb.empty()) continue;
+    const double m = margin_m[a] + margin_m[b];
+    if (m == 0.0) {
+      if (link_pair_conservative(state, a, b)) continue;
+      if (link_pair_certain(state, a, b) || link_pair_certain(state, b, a) || link_pair_exact(state, a, b)) return false;
+      continue;
+    }
+    const Pose& X_WA = state.X_WB[figure_.links()[a].body];
+    const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
+    const double reach = ga.bound_B.radius + gb.bound_B.radius + m;
+    if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).squaredNorm() > reach * reach)
+      continue;
+    const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
+    const LinkGeometry& small_g = a_small ? ga : gb;
+    const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
+    const EnvironmentGeometry& field = link_field(a_small ? b : a);
+    const bool clear = cover_clear(small_g.cover_B, [&](const Sphere& s) {
+      const Vec3 c = transform_point(X_LS, s.center);
+      const double r = s.radius + m;
+      return field.clear_of(c, r) || field.signed_distance(c, r) > r;
+    });
+    if (!clear) return false;
+  }
+  return true;
 }
 
 std::string CollisionWorld::describe(const Contact& c) const {

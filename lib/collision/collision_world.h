@@ -51,6 +51,12 @@ struct Contact {
   int obstacle = -1;
 };
 
+/// How far each link (by index) may move: at most any_m in any direction, and at most vertical_m along the
+/// world's z axis (vertical_m <= any_m). Metres.
+struct LinkMargins {
+  std::vector<double> any_m, vertical_m;
+};
+
 /// An interval (m) that holds the exact distance.
 struct DistanceBound {
   double lower_m = 0.0;
@@ -103,6 +109,20 @@ class CollisionWorld {
   /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.
   double link_clearance_exact(const FigureState& state, int link) const;
 
+  /// True when every environment link of the query stays free of the environment (every obstacle, allowed
+  /// ones too) while each of its points moves by at most its margin, and every self pair (a, b) while both
+  /// do. Conservative: false means "could not prove it". Tiers: sphere covers grown by the margin against the
+  /// distance fields; then, per convex obstacle piece near the link, a face plane that the link's hull
+  /// vertices stay outside of (the displacement along the plane's normal bounded by both margins); then,
+  /// with `refine`, the clearance bound. Pairs by their covers only. A link with margin 0 does not move: the
+  /// collision test decides it.
+  bool clear_by(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins,
+                bool refine = true) const;
+
+  /// Whether a link has collision geometry, and the sphere (body frame) that holds its polyhedra.
+  bool has_geometry(int link) const;
+  const Sphere& link_bound(int link) const;
+
   /// Human-readable pair: "left_hand - obstacle 'Shelf'", "left_hand - right_hand".
   std::string describe(const Contact& contact) const;
 
@@ -131,6 +151,9 @@ class CollisionWorld {
   /// The two links' bounding spheres are apart.
   bool bounds_apart(const FigureState& state, int a, int b) const;
   bool link_env_conservative(const FigureState& state, int link) const;
+  /// Every obstacle piece within reach of the link is convex and has a face plane that the link's hull
+  /// vertices stay outside of while they move by the margins.
+  bool link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).

@@ -146,13 +146,29 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
       piece.convex = piece.exact->closed() && piece.mesh_W.is_convex();
       if (piece.convex) piece.planes = face_planes(piece.mesh_W);
       piece.bounds = piece.mesh_W.bounds();
+      if (s.shape.type == ShapeType::box) {
+        piece.is_box = true;
+        piece.box_centre = s.X_FS.translation();
+        piece.box_axes = s.X_FS.linear();
+        piece.box_half = 0.5 * s.shape.size;
+      }
       bounds_.extend(piece.bounds);
       pieces_.push_back(std::move(piece));
     }
+  // Closed-form boxes pay off while a linear scan over them is cheap.
+  constexpr size_t kMaxClosedFormBoxes = 64;
+  for (size_t i = 0; i < pieces_.size(); ++i)
+    if (pieces_[i].is_box) box_pieces_.push_back(static_cast<int>(i));
+  if (box_pieces_.size() > kMaxClosedFormBoxes) {
+    for (int i : box_pieces_) pieces_[i].is_box = false;
+    box_pieces_.clear();
+  }
   embree_->device = rtcNewDevice("threads=1");
   if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
   embree_->scene = rtcNewScene(embree_->device);
   for (size_t i = 0; i < pieces_.size(); ++i) {
+    if (pieces_[i].is_box) continue;
+    embree_empty_ = false;
     const TriangleMesh& m = pieces_[i].mesh_W;
     RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -190,11 +206,47 @@ bool EnvironmentGeometry::inside(const Vec3& p) const {
   return false;
 }
 
+namespace {
+
+/// The nearest point of a box piece's surface to p, and its squared distance.
+double box_surface_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closest) {
+  const Vec3 l = b.box_axes.transpose() * (p - b.box_centre);
+  const Vec3 q = l.cwiseMax(-b.box_half).cwiseMin(b.box_half);
+  if (q != l) {  // outside: the clamped point
+    closest = b.box_centre + b.box_axes * q;
+    return (l - q).squaredNorm();
+  }
+  // Inside or on it: the nearest face.
+  int axis = 0;
+  double depth = b.box_half[0] - std::abs(l[0]);
+  for (int a = 1; a < 3; ++a)
+    if (b.box_half[a] - std::abs(l[a]) < depth) depth = b.box_half[(axis = a)] - std::abs(l[a]);
+  Vec3 f = l;
+  f[axis] = l[axis] >= 0 ? b.box_half[axis] : -b.box_half[axis];
+  closest = b.box_centre + b.box_axes * f;
+  return depth * depth;
+}
+
+}  // namespace
+
 double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
   const bool in = inside(p);
   if (pieces_.empty()) return std::numeric_limits<double>::infinity();
   QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
-  point_query(embree_->scene, p, max_m, extent_, closest_point_callback, &s);
+  for (int i : box_pieces_) {
+    const ObstaclePiece& b = pieces_[i];
+    const double cull = box_distance(b.bounds, p);
+    if (cull > max_m || cull * cull >= s.best_sq) continue;
+    Vec3 c;
+    const double d2 = box_surface_closest(b, p, c);
+    if (d2 < s.best_sq && d2 <= max_m * max_m) {
+      s.best_sq = d2;
+      s.closest = c;
+    }
+  }
+  if (!embree_empty_)
+    point_query(embree_->scene, p, std::isfinite(s.best_sq) ? std::min(max_m, std::sqrt(s.best_sq)) : max_m, extent_,
+                closest_point_callback, &s);
   if (!std::isfinite(s.best_sq)) return in ? -max_m : std::numeric_limits<double>::infinity();
   if (closest_W) *closest_W = s.closest;
   const double d = std::sqrt(s.best_sq);
@@ -204,8 +256,14 @@ double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* c
 void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const {
   hits.clear();
   if (pieces_.empty()) return;
+  for (int i : box_pieces_) {
+    if (box_distance(pieces_[i].bounds, p) > max_m) continue;
+    Vec3 c;
+    const double d = std::sqrt(box_surface_closest(pieces_[i], p, c));
+    hits.push_back({i, d, c, false});
+  }
   PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
-  point_query(embree_->scene, p, max_m, extent_, per_piece_callback, &s);
+  if (!embree_empty_) point_query(embree_->scene, p, max_m, extent_, per_piece_callback, &s);
   // Keep only pieces truly within max_m; decide inside-ness for those.
   size_t kept = 0;
   for (auto& h : hits) {

@@ -28,6 +28,11 @@ struct ObstaclePiece {
   bool convex = false;              ///< closed and convex: the inside test is a plane test
   std::vector<Eigen::Vector4d> planes;  ///< outward face planes n·p <= d of a convex piece (n, d)
   Aabb bounds;
+  /// A box primitive: distances to it are computed in closed form (centre, axes as columns, half extents).
+  bool is_box = false;
+  Vec3 box_centre = Vec3::Zero();
+  Eigen::Matrix3d box_axes = Eigen::Matrix3d::Identity();
+  Vec3 box_half = Vec3::Zero();
 };
 
 class EnvironmentGeometry {
@@ -86,6 +91,9 @@ class EnvironmentGeometry {
   const float* field_value(int x, int y, int z) const;
 
   std::vector<ObstaclePiece> pieces_;
+  /// Box pieces answered in closed form (when there are few); every other piece is in the Embree scene.
+  std::vector<int> box_pieces_;
+  bool embree_empty_ = true;
   Aabb bounds_;
   double extent_ = 0.0;  ///< largest |coordinate| of the obstacles (for float rounding bounds)
   DistanceFieldSettings settings_;

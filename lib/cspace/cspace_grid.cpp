@@ -64,17 +64,29 @@ int64_t CspaceGrid::cell_of(const std::vector<double>& point) const {
   return index(c);
 }
 
-int64_t CspaceGrid::classify_all(const CellTest& test, int threads) {
+int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockTest& block_free) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<int64_t> done(threads, 0);
-  // Cells are independent: thread k takes cells k, k + threads, ... The map does not depend on `threads`.
+  // Top-level blocks of up to 8 cells per axis; thread k takes blocks k, k + threads, ... Every cell's state
+  // is its own test's answer (a block said free only where every cell is free), so the map does not depend
+  // on `threads`.
+  constexpr int kTop = 8;
+  std::vector<int> blocks_per_axis(dims());
+  int64_t blocks = 1;
+  for (int a = 0; a < dims(); ++a) blocks *= (blocks_per_axis[a] = (axes_[a].cells + kTop - 1) / kTop);
+  std::vector<Counts> counts(threads);
   std::vector<std::exception_ptr> failure(threads);
   auto work = [&](int k) {
     try {
-      for (int64_t c = k; c < count_; c += threads) {
-        if (state_[c] != 0) continue;
-        state_[c] = test(centre(c)) ? 2 : 1;
-        ++done[k];
+      for (int64_t b = k; b < blocks; b += threads) {
+        std::vector<int> lo(dims()), hi(dims());
+        int64_t rest = b;
+        for (int a = dims() - 1; a >= 0; --a) {
+          const int i = static_cast<int>(rest % blocks_per_axis[a]);
+          rest /= blocks_per_axis[a];
+          lo[a] = i * kTop;
+          hi[a] = std::min(axes_[a].cells - 1, lo[a] + kTop - 1);
+        }
+        classify_block(lo, hi, test, block_free, counts[k]);
       }
     } catch (...) {
       failure[k] = std::current_exception();
@@ -87,15 +99,90 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads) {
   for (const auto& f : failure)
     if (f) std::rethrow_exception(f);
   int64_t n = 0;
-  for (int64_t d : done) n += d;
+  for (const Counts& c : counts) {
+    n += c.cells;
+    cell_tests_ += c.cell_tests;
+    block_tests_ += c.block_tests;
+  }
   classified_ += n;
   return n;
+}
+
+/// Blocks smaller than this are tested cell by cell: a block test costs about two cell tests, and small
+/// blocks in clutter are seldom free as a whole.
+constexpr int64_t kMinBlockCells = 32;
+
+void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const CellTest& test,
+                                const BlockTest& block_free, Counts& counts) {
+  int64_t cells = 1;
+  int widest = 0;
+  for (int a = 0; a < dims(); ++a) {
+    cells *= hi[a] - lo[a] + 1;
+    if (hi[a] - lo[a] > hi[widest] - lo[widest]) widest = a;
+  }
+  auto for_each_cell = [&](auto f) {
+    std::vector<int> x = lo;
+    while (true) {
+      f(index(x));
+      int a = dims() - 1;
+      while (a >= 0 && ++x[a] > hi[a]) {
+        x[a] = lo[a];
+        --a;
+      }
+      if (a < 0) return;
+    }
+  };
+  if (block_free && cells >= kMinBlockCells) {
+    std::vector<int> mid(dims());
+    for (int a = 0; a < dims(); ++a) mid[a] = (lo[a] + hi[a]) / 2;
+    const std::vector<double> c = centre(index(mid));
+    // The box of the block's points: its corner cells' centres, grown to hold the pinned points in it.
+    std::vector<double> pmin = centre(index(lo)), pmax = centre(index(hi));
+    for (const auto& [cell, p] : pins_) {
+      const std::vector<int> x = coords(cell);
+      bool inside = true;
+      for (int a = 0; a < dims(); ++a) inside = inside && x[a] >= lo[a] && x[a] <= hi[a];
+      if (!inside) continue;
+      for (int a = 0; a < dims(); ++a) {
+        pmin[a] = std::min(pmin[a], p[a]);
+        pmax[a] = std::max(pmax[a], p[a]);
+      }
+    }
+    std::vector<double> half(dims());
+    for (int a = 0; a < dims(); ++a) half[a] = std::max(c[a] - pmin[a], pmax[a] - c[a]);
+    ++counts.block_tests;
+    if (block_free(c, half)) {
+      for_each_cell([&](int64_t k) {
+        if (state_[k] == 0) {
+          state_[k] = 1;
+          ++counts.cells;
+        }
+      });
+      return;
+    }
+  }
+  if (cells < kMinBlockCells || !block_free) {
+    for_each_cell([&](int64_t k) {
+      if (state_[k] != 0) return;
+      state_[k] = test(centre(k)) ? 2 : 1;
+      ++counts.cells;
+      ++counts.cell_tests;
+    });
+    return;
+  }
+  const int split = (lo[widest] + hi[widest]) / 2;
+  std::vector<int> hi_first = hi, lo_second = lo;
+  hi_first[widest] = split;
+  lo_second[widest] = split + 1;
+  classify_block(lo, hi_first, test, block_free, counts);
+  classify_block(lo_second, hi, test, block_free, counts);
 }
 
 bool CspaceGrid::forbidden(int64_t cell, const CellTest& test) {
   if (state_[cell] == 0) {
     state_[cell] = test(centre(cell)) ? 2 : 1;
     ++classified_;
+    ++cell_tests_;
   }
   return state_[cell] == 2;
 }

@@ -17,6 +17,11 @@ struct GridAxis {
 /// "Is the configuration at this Cspace point forbidden?" Must be thread-safe and deterministic.
 using CellTest = std::function<bool(const std::vector<double>& point)>;
 
+/// "Is every point of this box certainly free?" The box is centred on `centre` (a cell's point) with
+/// half-widths `half_extent` per axis. Must be conservative (true only when the cell test would say free at
+/// every point of the box), thread-safe and deterministic; false costs nothing but speed.
+using BlockTest = std::function<bool(const std::vector<double>& centre, const std::vector<double>& half_extent)>;
+
 class CspaceGrid {
  public:
   /// @pre 1 <= axes.size() <= 4, every axis with cells >= 1 and lo < hi.
@@ -38,13 +43,18 @@ class CspaceGrid {
   int64_t cell_of(const std::vector<double>& point) const;
 
   /// Classifies every cell (the paper's full slices) on `threads` threads (0: all cores); the same map at any
-  /// thread count. Returns the number of cells classified.
-  int64_t classify_all(const CellTest& forbidden, int threads);
+  /// thread count. With `block_free`, blocks of cells are first offered to it whole (halved until it says
+  /// free or the block is small), so that open space is settled without testing each cell; the map is the
+  /// same as without it. Returns the number of cells classified.
+  int64_t classify_all(const CellTest& forbidden, int threads, const BlockTest& block_free = nullptr);
   /// Classifies one cell now if it is not yet known (lazy evaluation); returns whether it is forbidden.
   bool forbidden(int64_t cell, const CellTest& test);
   /// 0 unknown, 1 free, 2 forbidden.
   uint8_t state(int64_t cell) const { return state_[cell]; }
   int64_t classified() const { return classified_; }
+  /// Tests made so far: cell tests and block tests.
+  int64_t cell_tests() const { return cell_tests_; }
+  int64_t block_tests() const { return block_tests_; }
   double free_fraction() const;
 
   /// Exact Euclidean distance transform (in cells) from every cell to the nearest forbidden cell, over a
@@ -60,6 +70,10 @@ class CspaceGrid {
   int64_t count_ = 1;
   std::vector<uint8_t> state_;
   int64_t classified_ = 0;
+  int64_t cell_tests_ = 0, block_tests_ = 0;
+  struct Counts { int64_t cells = 0, cell_tests = 0, block_tests = 0; };
+  void classify_block(std::vector<int> lo, std::vector<int> hi, const CellTest& test, const BlockTest& block_free,
+                      Counts& counts);
   std::vector<double> edt_sq_;
   std::vector<std::pair<int64_t, std::vector<double>>> pins_;
 };

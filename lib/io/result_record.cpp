@@ -93,6 +93,8 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.end_array();
   j.key("backtrack_budget").value(settings.backtrack_budget);
   j.key("lookahead").value(settings.lookahead);
+  j.key("repair").value(settings.repair);
+  j.key("block_classification").value(settings.block_classification);
   j.key("playback_step").value(settings.playback_step);
   j.key("certify_step").value(settings.certify_step);
   j.key("time_limit_s").value(settings.time_limit_s);
@@ -130,7 +132,11 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   solved ? j.value(r.mean_clearance_m) : j.null();
   j.key("jerk").null();
   j.key("certified").value(r.certified);
+  // Beyond FORMATS.md's keys: how the certificate was obtained ("continuous": the motion bound covers every
+  // segment, and certified_max_step_rad is 0; "discrete": some pieces were checked at that step).
   j.key("certified_max_step_rad").value(r.certified_max_step);
+  j.key("certificate").value(!r.certified ? "none" : r.certified_continuous ? "continuous" : "discrete");
+  j.key("repairs").value(r.repairs);
   j.end_object();
   j.key("joint_trajectory").begin_object();
   j.key("joint_names").begin_array();

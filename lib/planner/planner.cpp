@@ -1,9 +1,13 @@
 #include "planner/planner.h"
 
+#include "collision/path_certificate.h"
+#include "planner/local_repair.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <limits>
 #include <stdexcept>
 
 namespace anthroplan {
@@ -29,6 +33,23 @@ struct ParameterizedPath {
     for (double& v : s) v = total > 0 ? v / total : 0.0;
   }
 
+  /// Widens [lo, hi] (per axis) to hold every point of the path with parameter in [t0, t1] (exact: the path
+  /// is piecewise linear in t).
+  void range(double t0, double t1, std::vector<double>& lo, std::vector<double>& hi) const {
+    auto hold = [&](const std::vector<double>& p) {
+      for (size_t a = 0; a < p.size(); ++a) {
+        lo[a] = std::min(lo[a], p[a]);
+        hi[a] = std::max(hi[a], p[a]);
+      }
+    };
+    lo.assign(points.front().size(), std::numeric_limits<double>::infinity());
+    hi.assign(points.front().size(), -std::numeric_limits<double>::infinity());
+    hold(at(t0));
+    hold(at(t1));
+    for (size_t i = 0; i < points.size(); ++i)
+      if (s[i] > t0 && s[i] < t1) hold(points[i]);
+  }
+
   std::vector<double> at(double t) const {
     if (points.size() == 1 || t <= 0 || s.back() <= 0) return points.front();  // a path that does not move
     if (t >= 1) return points.back();
@@ -51,7 +72,7 @@ class Planner {
  public:
   Planner(const Problem& problem, const PlannerSettings& settings)
       : problem_(problem), figure_(*problem.figure), settings_(settings),
-        world_(figure_, problem.scene.environment, problem.scene.allowed),
+        world_(figure_, problem.scene.environment, problem.scene.allowed), bound_(world_),
         groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {}
 
   PlanResult run() {
@@ -67,12 +88,14 @@ class Planner {
       return r;
     }
     check_ungrouped_joints();
+    assumed_failures_.clear();
     // Certification failures re-plan with more clearance, then with finer grids (cell centres are what the
     // groups test; finer cells leave less between them), at most three times.
     GroupSearchSettings search = settings_.search;
     resolution_ = settings_.resolution;
     for (int attempt = 0; attempt < 4; ++attempt) {
       r = PlanResult{};
+      assumed_failures_.clear();
       plan_groups(search, r, t0);
       if (r.status != "solved") break;
       certify(r);
@@ -85,6 +108,11 @@ class Planner {
       if (settings_.progress)
         settings_.progress("certification failed (" + certification_failure_ + "); re-planning with clearance " +
                            std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) + " cells per axis");
+    }
+    if (r.status != "solved" && !assumed_failures_.empty()) {
+      std::string groups;
+      for (const auto& f : assumed_failures_) groups += (groups.empty() ? "" : "; ") + f;
+      r.failure_reason = groups + "; local repair of the straight-line motion failed: " + r.failure_reason;
     }
     if (r.status == "solved") measure(r);
     r.collision_checks = world_.checks();
@@ -148,25 +176,30 @@ class Planner {
     return to_start + to_goal > 0 ? to_start / (to_start + to_goal) : 0.0;
   }
 
-  /// With lookahead, group k-1 planned assuming group k's joints on the straight start-goal line at
-  /// k-1's own progress (its axis-0 value, or for a first group its progress towards its goal). When that
-  /// assumed motion is free at 4 x resolution samples along t, it is group k's path: no grid needed.
-  template <class Test>
-  bool follow_lookahead(int k, const std::vector<double>& from, const std::vector<double>& to, const Test& forbidden,
-                        GroupSearchResult& out) const {
-    const GroupSpec& prev = groups_[k - 1];
-    const int samples = 4 * std::max(2, resolution_);
+  /// The motion group k's joints were assumed to make while earlier groups planned with lookahead: the
+  /// straight line from start to goal at the preceding group's progress (t from 0 to 1 at 4 x resolution
+  /// samples). With lookahead, when that motion is free at those samples it is group k's path: no grid
+  /// needed. A group that finds no path at all may also take it unchecked (`forbidden` null), for the
+  /// local repair to fix.
+  bool assumed_path(int k, const std::vector<double>& from, const std::vector<double>& to,
+                    const std::function<bool(const std::vector<double>&)>& forbidden, GroupSearchResult& out) const {
     std::vector<std::vector<double>> path;
-    for (int i = 0; i <= samples; ++i) {
-      const double t = static_cast<double>(i) / samples;
-      const double u = progress(prev, paths_[k - 1].at(t));
-      std::vector<double> p{t};
-      for (size_t j = 1; j < from.size(); ++j) p.push_back(from[j] + u * (to[j] - from[j]));
-      if (i > 0 && i < samples && forbidden(p)) return false;
-      path.push_back(std::move(p));
+    if (!groups_[k].has_parameter) {
+      path = {from, to};
+    } else {
+      const GroupSpec& prev = groups_[k - 1];
+      const int samples = 4 * std::max(2, resolution_);
+      for (int i = 0; i <= samples; ++i) {
+        const double t = static_cast<double>(i) / samples;
+        const double u = progress(prev, paths_[k - 1].at(t));
+        std::vector<double> p{t};
+        for (size_t j = 1; j < from.size(); ++j) p.push_back(from[j] + u * (to[j] - from[j]));
+        if (forbidden && i > 0 && i < samples && forbidden(p)) return false;
+        path.push_back(std::move(p));
+      }
+      path.front() = from;
+      path.back() = to;
     }
-    path.front() = from;
-    path.back() = to;
     out = GroupSearchResult{};
     out.found = true;
     out.path = std::move(path);
@@ -183,6 +216,24 @@ class Planner {
       for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
       if (!g.has_parameter) break;
       t = p[0];
+    }
+  }
+
+  /// Widens [lo, hi] (per DOF) to hold the values of the DOFs of groups 0..k while group k's parameter runs
+  /// over [t0, t1].
+  void chain_ranges(int k, double t0, double t1, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
+    std::vector<double> plo, phi;
+    for (; k >= 0; --k) {
+      paths_[k].range(std::clamp(t0, 0.0, 1.0), std::clamp(t1, 0.0, 1.0), plo, phi);
+      const GroupSpec& g = groups_[k];
+      const int off = g.has_parameter ? 1 : 0;
+      for (size_t i = 0; i < g.dofs.size(); ++i) {
+        lo[g.dofs[i]] = std::min(lo[g.dofs[i]], plo[off + i]);
+        hi[g.dofs[i]] = std::max(hi[g.dofs[i]], phi[off + i]);
+      }
+      if (!g.has_parameter) break;
+      t0 = plo[0];
+      t1 = phi[0];
     }
   }
 
@@ -243,7 +294,7 @@ class Planner {
       std::vector<char> later(figure_.dof_count(), 0);
       for (size_t j = k + 1; j < groups_.size(); ++j)
         for (int d : groups_[j].dofs) later[d] = 1;
-      auto forbidden = [&](const std::vector<double>& p) {
+      auto configuration = [&](const std::vector<double>& p) {
         Eigen::VectorXd q = start;
         const int off = g.has_parameter ? 1 : 0;
         if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
@@ -254,9 +305,38 @@ class Planner {
         }
         if (g.has_parameter) playback(k - 1, p[0], q);
         for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
+        return q;
+      };
+      auto forbidden = [&](const std::vector<double>& p) {
+        FigureState state;
+        forward_kinematics(figure_, configuration(p), state);
+        return world_.in_collision(state, query);
+      };
+      // A box of the group's Cspace is free when, at its centre, every checked link keeps more clearance
+      // than it can move within the box: its own joints by the box's half-widths, earlier groups' joints as
+      // far as their paths take them over the box's range of t, and lookahead joints with their progress.
+      auto block_free = [&](const std::vector<double>& c, const std::vector<double>& half) {
+        const Eigen::VectorXd q = configuration(c);
+        Eigen::VectorXd lo = q, hi = q;
+        const int off = g.has_parameter ? 1 : 0;
+        if (g.has_parameter) chain_ranges(k - 1, c[0] - half[0], c[0] + half[0], lo, hi);
+        for (size_t i = 0; i < g.dofs.size(); ++i) {
+          lo[g.dofs[i]] = std::min(lo[g.dofs[i]], c[off + i] - half[off + i]);
+          hi[g.dofs[i]] = std::max(hi[g.dofs[i]], c[off + i] + half[off + i]);
+        }
+        Eigen::VectorXd dev = (hi - q).cwiseMax(q - lo);
+        if (lookahead) {
+          const double u = progress(g, c);
+          const double du = g.has_parameter ? std::max(std::clamp(c[0] + half[0], 0.0, 1.0) - u, u - std::clamp(c[0] - half[0], 0.0, 1.0))
+                                            : std::max(u, 1.0 - u);
+          for (int d = 0; d < figure_.dof_count(); ++d)
+            if (later[d]) dev[d] = std::max(dev[d], std::abs(problem_.goal[d] - problem_.start[d]) * du);
+        }
+        LinkMargins margins;
+        bound_.link_margins(dev, margins);
         FigureState state;
         forward_kinematics(figure_, q, state);
-        return world_.in_collision(state, query);
+        return world_.clear_by(state, query, margins, false);
       };
       const auto tg = Clock::now();
       GroupSearchResult found;
@@ -264,15 +344,32 @@ class Planner {
         found.found = true;
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
-      } else if (!(lookahead && g.has_parameter && follow_lookahead(k, from, to, forbidden, found))) {
-        found = search_group(grid, from, to, forbidden, s);
+      } else if (!(lookahead && g.has_parameter && assumed_path(k, from, to, forbidden, found))) {
+        found = search_group(grid, from, to, forbidden, s, settings_.block_classification ? BlockTest(block_free) : BlockTest());
       }
       // Eager classification is the Cspace time; the rest (searches, lazy cells, the lookahead check) search.
       r.time_cspace_s += found.classify_s;
       r.time_search_s += seconds_since(tg) - found.classify_s;
       r.cells += grid.classified();
+      // A group left with no path after backtracking takes its assumed straight-line motion, unchecked, and the
+      // certificate's local repair is left to fix what collides (reported per group as "assumed").
+      bool assumed = false;
+      if (!found.found && !lookahead && settings_.repair && !(!g.has_parameter && from == to)) {
+        const bool out_of_budget = r.backtracks >= settings_.backtrack_budget;
+        int back = k - 1;
+        while (back >= 0 && (variant[back] + 1 >= kVariants ||
+                             (!groups_[back].has_parameter && start_equals_goal(groups_[back]))))
+          --back;
+        if (out_of_budget || back < 0) {
+          if (settings_.progress) settings_.progress("group " + std::to_string(k) + ": " + found.failure + "; taking its straight-line motion for local repair");
+          assumed_failures_.push_back("group " + std::to_string(k) + ": " + found.failure);
+          assumed_path(k, from, to, nullptr, found);
+          assumed = true;
+        }
+      }
       if (found.found) {
         GroupOutcome out;
+        out.assumed = assumed;
         out.spec = g;
         for (const auto& a : grid.axes()) out.resolution.push_back(a.cells);
         out.free_fraction = grid.free_fraction();
@@ -295,8 +392,14 @@ class Planner {
         if (k < n) variant[k] = 0;
         continue;
       }
-      // First this group's own variants; then backtrack: the nearest earlier group with a variant left
-      // re-plans and the later ones start over. A first group that does not move has no other path.
+      // A group that finds no path with lookahead tries once without it (the paper's group, not a re-plan of
+      // an earlier one: no budget). Its other variants cannot help: the search already relaxes the clearance
+      // to 0, and both searches see the same connectivity. So backtrack: the nearest earlier group with a
+      // variant left re-plans and the later ones start over. A first group that does not move has no other path.
+      if (lookahead) {
+        variant[k] = kVariants / 2;
+        continue;
+      }
       if (r.backtracks >= settings_.backtrack_budget) {
         r.status = "no_path";
         r.failure_group = k;
@@ -304,10 +407,6 @@ class Planner {
         return;
       }
       ++r.backtracks;
-      if (variant[k] + 1 < kVariants) {
-        ++variant[k];
-        continue;
-      }
       int back = k - 1;
       auto fixed = [&](int j) { return !groups_[j].has_parameter && start_equals_goal(groups_[j]); };
       while (back >= 0 && (variant[back] + 1 >= kVariants || fixed(back))) --back;
@@ -342,30 +441,33 @@ class Planner {
     r.trajectory.back() = problem_.goal;
   }
 
-  /// Checks every segment at certify_step with the collision world (fast answers equal the exact ones).
+  /// Certifies the trajectory (path_certificate.h: the motion bound, with checks at certify_step where it
+  /// cannot decide). A segment found in collision is repaired locally (local_repair.h), a few times at most.
   void certify(PlanResult& r) {
     const auto tc = Clock::now();
-    FigureState state;
-    r.certified = true;
-    double max_step = 0;
-    for (size_t i = 0; i + 1 < r.trajectory.size() && r.certified; ++i) {
-      const Eigen::VectorXd& a = r.trajectory[i];
-      const Eigen::VectorXd& b = r.trajectory[i + 1];
-      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / settings_.certify_step)));
-      max_step = std::max(max_step, (b - a).cwiseAbs().maxCoeff() / steps);
-      for (int s = (i == 0 ? 0 : 1); s <= steps; ++s) {
-        forward_kinematics(figure_, a + (b - a) * (static_cast<double>(s) / steps), state);
-        if (world_.in_collision(state, world_.full_query())) {
-          r.certified = false;
-          std::vector<Contact> contacts;
-          world_.in_collision_exact(state, world_.full_query(), &contacts);
-          certification_failure_ = "segment " + std::to_string(i) + " of " + std::to_string(r.trajectory.size() - 1) +
-                                   (contacts.empty() ? std::string() : ": " + world_.describe(contacts.front()));
-          break;
-        }
-      }
+    const PathCertifier certifier(world_, world_.full_query(), settings_.certify_step);
+    std::vector<char> active(figure_.dof_count(), 0);
+    for (const auto& q : r.trajectory)
+      for (int d = 0; d < figure_.dof_count(); ++d)
+        if (std::abs(q[d] - problem_.start[d]) > 1e-12) active[d] = 1;
+    Rng rng(settings_.seed);
+    RepairSettings repair;
+    repair.max_point_step = settings_.playback_step;
+    TrajectoryCertificate c = certify_trajectory(certifier, r.trajectory);
+    for (int attempt = 0; settings_.repair && !c.certified && attempt < 8; ++attempt) {
+      const std::string failure = "segment " + std::to_string(c.failed_segment) + " of " +
+                                  std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
+      if (!repair_segment(certifier, r.trajectory, c.failed_segment, active, repair, rng)) break;
+      ++r.repairs;
+      if (settings_.progress) settings_.progress("certificate failed at " + failure + "; repaired locally");
+      c = certify_trajectory(certifier, r.trajectory);
     }
-    r.certified_max_step = max_step;
+    r.certified = c.certified;
+    r.certified_continuous = c.certified && c.continuous;
+    r.certified_max_step = c.max_discrete_step;
+    if (!c.certified)
+      certification_failure_ = "segment " + std::to_string(c.failed_segment) + " of " +
+                               std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
     r.time_certify_s = seconds_since(tc);
   }
 
@@ -387,9 +489,11 @@ class Planner {
   const Figure& figure_;
   PlannerSettings settings_;
   CollisionWorld world_;
+  MotionBound bound_;
   std::vector<GroupSpec> groups_;
   std::vector<ParameterizedPath> paths_;
   std::string certification_failure_;
+  std::vector<std::string> assumed_failures_;  ///< groups that took their straight-line motion, and why
   int resolution_ = 0;  ///< cells per axis of the current attempt
 };
 

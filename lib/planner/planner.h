@@ -24,10 +24,16 @@ struct PlannerSettings {
   /// line from start to goal at the preceding parameter, so that (say) the wrist's path leaves room for the
   /// hand. Groups that find no path this way are retried without it (a backtracking variant).
   bool lookahead = true;
+  /// Beyond the paper: a group that finds no path within the backtracking budget takes its straight-line
+  /// motion, and the certificate's local repair (local_repair.h) fixes the collisions of the whole-body
+  /// trajectory; without it such a problem is unsolved.
+  bool repair = true;
+  /// Classify blocks of cells at once where the motion bound proves them free (same map, maybe faster).
+  bool block_classification = true;
   double playback_step = 0.05;       ///< largest joint change (rad, or m for base translations) between points
-  double certify_step = 0.01;        ///< certification step along every segment (same units)
+  double certify_step = 0.01;        ///< where the motion bound cannot decide, pieces are checked at this step
   double time_limit_s = 60.0;
-  uint64_t seed = 1;                 ///< recorded; the planner itself is deterministic
+  uint64_t seed = 1;                 ///< seeds the local repair sampler: same seed, same result
   /// Called with one line per planned group (and per backtrack); may be empty.
   std::function<void(const std::string&)> progress;
 };
@@ -40,6 +46,7 @@ struct GroupOutcome {
   int clearance_cells_used = -1;
   int regions = 0;
   int64_t cells_classified = 0;
+  bool assumed = false;  ///< no path found: the straight-line motion was taken for local repair
 };
 
 struct PlanResult {
@@ -48,7 +55,9 @@ struct PlanResult {
   std::string failure_reason;
   std::vector<Eigen::VectorXd> trajectory;  ///< start first, goal last
   bool certified = false;
-  double certified_max_step = 0.0;
+  bool certified_continuous = false;  ///< every segment proven by the motion bound (no discrete fallback)
+  double certified_max_step = 0.0;    ///< largest step checked discretely; 0 when continuous
+  int repairs = 0;                    ///< segments replaced by local repair after a failed certificate
   double time_total_s = 0, time_cspace_s = 0, time_search_s = 0, time_certify_s = 0;  ///< cspace: eager classification
   uint64_t collision_checks = 0;
   int64_t cells = 0;

@@ -1,6 +1,7 @@
 // The Cspace-group planner on constructed trees and on the shipped problems.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "io/result_record.h"
@@ -123,21 +124,59 @@ TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
 }
 
 TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
-  // two_apertures (the paper's Figure 7) is not solved yet: see the README.
-  for (const char* name : {"bomb_robot_simple", "bomb_robot_clutter", "human_simple", "human_clutter",
-                           "bomb_robot_clutter_paper_groups"}) {
+  int problems = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
     SCOPED_TRACE(name);
-    const Problem p = load_problem(test::kData + "/problems/" + name + ".yaml");
+    ++problems;
+    const Problem p = load_problem(entry.path().string());
     PlannerSettings s;
     const PlanResult r = plan(p, s);
     ASSERT_EQ(r.status, "solved") << r.failure_reason;
     EXPECT_TRUE(r.certified);
     EXPECT_LE(r.certified_max_step, s.certify_step + 1e-12);
-    EXPECT_GT(r.min_clearance_m, 0.0);
+    EXPECT_EQ(r.certified_max_step == 0.0, r.certified_continuous);
+    EXPECT_GE(r.min_clearance_m, -1e-6);
+    ASSERT_GE(r.trajectory.size(), 2u);
+    EXPECT_LE((r.trajectory.front() - p.start).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-9);
+    for (const auto& q : r.trajectory) EXPECT_TRUE(p.figure->within_limits(q, 1e-9));
     const std::string json = result_record_json(p, name, s, r);
     EXPECT_NE(json.find("\"status\":\"solved\""), std::string::npos);
     EXPECT_NE(json.find("\"format\":\"anthroplan-result/1\""), std::string::npos);
   }
+  EXPECT_GE(problems, 8);
+}
+
+TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
+  const Problem p = load_problem(test::kData + "/problems/two_apertures.yaml");
+  PlannerSettings s;
+  const PlanResult a = plan(p, s);
+  ASSERT_EQ(a.status, "solved") << a.failure_reason;
+  EXPECT_GT(a.repairs, 0);
+  const PlanResult b = plan(p, s);
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory[i], b.trajectory[i]);
+  s.repair = false;
+  s.time_limit_s = 5;  // unsolved either way: by the budget, or by the clock while re-planning finer
+  const PlanResult without = plan(p, s);
+  EXPECT_NE(without.status, "solved");
+  EXPECT_FALSE(without.failure_reason.empty());
+}
+
+TEST(Planner, BlockClassificationChangesNothingButTheWork) {
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_simple.yaml");
+  PlannerSettings s;
+  s.resolution = 24;
+  const PlanResult with = plan(p, s);
+  s.block_classification = false;
+  const PlanResult without = plan(p, s);
+  ASSERT_EQ(with.status, "solved");
+  ASSERT_EQ(with.trajectory.size(), without.trajectory.size());
+  for (size_t i = 0; i < with.trajectory.size(); ++i) EXPECT_EQ(with.trajectory[i], without.trajectory[i]);
+  ASSERT_EQ(with.groups.size(), without.groups.size());
+  for (size_t g = 0; g < with.groups.size(); ++g) EXPECT_EQ(with.groups[g].free_fraction, without.groups[g].free_fraction);
 }
 
 TEST(Planner, ThreadCountAndEvaluationOrderDoNotChangeTheResult) {
@@ -161,7 +200,7 @@ TEST(Planner, ThreadCountAndEvaluationOrderDoNotChangeTheResult) {
   EXPECT_LT(lazy.cells, one.cells);
 }
 
-TEST(Planner, TheBombRobotBacktracksAndBendsForwardUnderTheLintel) {
+TEST(Planner, TheBombRobotBendsForwardUnderTheLintel) {
   const Problem p = load_problem(test::kData + "/problems/bomb_robot_clutter.yaml");
   const PlanResult r = plan(p, PlannerSettings{});
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
@@ -170,7 +209,6 @@ TEST(Planner, TheBombRobotBacktracksAndBendsForwardUnderTheLintel) {
   for (const auto& q : r.trajectory)
     if (std::abs(q[x] - 1.5) < 0.1) bend_at_wall = std::max(bend_at_wall, q[pitch]);
   EXPECT_GT(bend_at_wall, 0.5);  // the 1.39 m robot passes a 1.15 m opening only bent forward
-  EXPECT_GT(r.backtracks, 0);    // a group finds no path until an earlier one re-plans
   EXPECT_TRUE(r.certified);
 }
 

@@ -1,0 +1,35 @@
+#pragma once
+/// How far a link can move when the joints move: for each link L and DOF d a coefficient c[L][d] (metres per
+/// radian, or metres per metre for prismatic DOFs) such that along any straight joint-space segment with
+/// per-DOF changes |dq_d|, no point of L's collision polyhedra moves more than sum_d c[L][d] |dq_d|.
+///
+/// For a revolute joint, c is an upper bound of the distance from the joint's origin to any point of the
+/// link over all configurations (the link lengths along the chain plus the link's bounding sphere; a
+/// prismatic joint in between adds its travel); for a prismatic joint it is 1. A mimic joint adds to its
+/// leader's DOF, scaled by |multiplier|. The bound holds for the whole segment, not just its ends: the speed
+/// of a point is at most sum_d c[L][d] |dq_d/ds| at every instant of a constant-speed joint motion.
+#include <Eigen/Core>
+#include <vector>
+
+#include "collision/collision_world.h"
+
+namespace anthroplan {
+
+class MotionBound {
+ public:
+  explicit MotionBound(const CollisionWorld& world);
+
+  /// Per link, the largest displacement (m) of any point of it for joint changes |dq| (per DOF, absolute
+  /// values), in any direction and along the world's vertical (base translations along x and y and the
+  /// base yaw move nothing vertically). Links without geometry get 0. @pre abs_dq.size() == dof_count.
+  void link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margins) const;
+
+  /// The coefficient matrices: rows links, columns DOFs.
+  const Eigen::MatrixXd& coefficients() const { return c_; }
+  const Eigen::MatrixXd& vertical_coefficients() const { return cz_; }
+
+ private:
+  Eigen::MatrixXd c_, cz_;
+};
+
+}  // namespace anthroplan

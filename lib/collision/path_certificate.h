@@ -1,0 +1,57 @@
+#pragma once
+/// Certificates for straight joint-space motions: a segment is collision-free when, at the midpoint of each
+/// piece of it, every link keeps more clearance than the piece lets it move (motion_bound.h); pieces that
+/// cannot be proven so are halved. A piece no longer than `discrete_step` (rad, or m for base translations,
+/// on every DOF) that still cannot be proven is checked at its ends and midpoint instead (a discrete check
+/// at that step). Answers agree with the exact backend: a collision reported is an exact one.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "collision/motion_bound.h"
+
+namespace anthroplan {
+
+struct SegmentCertificate {
+  bool free = true;
+  /// Every piece was proven by the motion bound (no discrete fallback).
+  bool continuous = true;
+  /// Largest joint step (max over DOFs) between configurations checked discretely; 0 when continuous.
+  double max_discrete_step = 0.0;
+  /// When not free: where along the segment (in [0, 1]) the colliding configuration lies.
+  double collision_at = -1.0;
+};
+
+class PathCertifier {
+ public:
+  /// @pre `world` and `query` outlive the certifier.
+  PathCertifier(const CollisionWorld& world, const CollisionQuery& query, double discrete_step);
+
+  /// Certifies the straight segment from a to b (ends included).
+  SegmentCertificate segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+
+  const CollisionWorld& world() const { return world_; }
+  const CollisionQuery& query() const { return query_; }
+
+ private:
+  const CollisionWorld& world_;
+  const CollisionQuery& query_;
+  MotionBound bound_;
+  double discrete_step_;
+};
+
+struct TrajectoryCertificate {
+  bool certified = false;
+  bool continuous = false;        ///< every segment proven by the motion bound
+  double max_discrete_step = 0.0; ///< over the segments; 0 when continuous
+  int failed_segment = -1;        ///< first segment found in collision
+  double collision_at = -1.0;     ///< where along it, in [0, 1]
+  std::string contact;            ///< the colliding pair there, as CollisionWorld::describe says
+};
+
+/// Certifies consecutive points of a trajectory joined by straight joint-space segments, stopping at the
+/// first collision.
+TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points);
+
+}  // namespace anthroplan

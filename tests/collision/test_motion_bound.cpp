@@ -1,0 +1,184 @@
+// The motion bound, clearance by margins, and the path certificate, against the exact backend.
+#include <gtest/gtest.h>
+
+#include "collision/motion_bound.h"
+#include "collision/path_certificate.h"
+#include "collision_fixtures.h"
+#include "geometry/shape.h"
+#include "model/urdf_loader.h"
+#include "scene/problem.h"
+
+namespace anthroplan {
+namespace {
+
+/// World-frame vertices of every collision polyhedron of a link.
+std::vector<Vec3> link_points(const Figure& f, const FigureState& s, int link) {
+  std::vector<Vec3> out;
+  const Pose X_WL = link_pose(f, s, link);
+  for (const PlacedShape& ps : f.links()[link].collision)
+    for (const Vec3& v : circumscribing_polyhedron(ps.shape).vertices) out.push_back(X_WL * (ps.X_FS * v));
+  return out;
+}
+
+std::shared_ptr<const Figure> our_figure(const std::string& name, BaseSpec::Type base) {
+  FigureSource fs;
+  fs.urdf_path = test::kData + "/figures/" + name + ".urdf";
+  fs.base.type = base;
+  fs.base.x_lo = -2; fs.base.x_hi = 2; fs.base.y_lo = -2; fs.base.y_hi = 2;
+  if (base == BaseSpec::Type::planar_z) { fs.base.z_lo = -0.3; fs.base.z_hi = 0.1; }
+  return std::make_shared<const Figure>(load_figure(fs));
+}
+
+TEST(MotionBound, NoPointMovesFartherThanItsMarginAlongRandomSegments) {
+  for (const auto& [name, base] : {std::pair{"human", BaseSpec::Type::planar_z}, std::pair{"bomb_robot", BaseSpec::Type::planar}}) {
+    SCOPED_TRACE(name);
+    const auto figure = our_figure(name, base);
+    const CollisionWorld world(*figure, Environment{});
+    const MotionBound bound(world);
+    Rng rng(7);
+    FigureState sa, ss;
+    LinkMargins margins;
+    int checked = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const Eigen::VectorXd a = figure->random_configuration(rng);
+      Eigen::VectorXd b = figure->random_configuration(rng);
+      const double scale = trial % 2 ? 0.05 : 1.0;  // short and long segments
+      b = a + scale * (b - a);
+      bound.link_margins((b - a).cwiseAbs(), margins);
+      forward_kinematics(*figure, a, sa);
+      for (int k = 1; k <= 8; ++k) {
+        forward_kinematics(*figure, a + (b - a) * (k / 8.0), ss);
+        for (size_t l = 0; l < figure->links().size(); ++l) {
+          const auto pa = link_points(*figure, sa, static_cast<int>(l));
+          const auto ps = link_points(*figure, ss, static_cast<int>(l));
+          for (size_t v = 0; v < pa.size(); ++v, ++checked) {
+            ASSERT_LE((ps[v] - pa[v]).norm(), margins.any_m[l] + 1e-12) << figure->links()[l].name;
+            ASSERT_LE(std::abs(ps[v].z() - pa[v].z()), margins.vertical_m[l] + 1e-12) << figure->links()[l].name;
+          }
+        }
+      }
+    }
+    EXPECT_GT(checked, 10000);
+  }
+}
+
+TEST(MotionBound, BaseTranslationsAndYawMoveNothingVertically) {
+  const auto figure = our_figure("bomb_robot", BaseSpec::Type::planar);
+  const CollisionWorld world(*figure, Environment{});
+  const MotionBound bound(world);
+  for (const char* dof : {"base_x", "base_y", "base_yaw"}) {
+    const int d = figure->find_dof(dof);
+    EXPECT_EQ(bound.vertical_coefficients().col(d).norm(), 0.0) << dof;
+    EXPECT_GT(bound.coefficients().col(d).norm(), 0.0) << dof;
+  }
+}
+
+Eigen::VectorXd lower(const Figure& f) {
+  Eigen::VectorXd v(f.dof_count());
+  for (int d = 0; d < f.dof_count(); ++d) v[d] = f.lower(d);
+  return v;
+}
+Eigen::VectorXd upper(const Figure& f) {
+  Eigen::VectorXd v(f.dof_count());
+  for (int d = 0; d < f.dof_count(); ++d) v[d] = f.upper(d);
+  return v;
+}
+
+/// Every configuration in the box around q that the margins were computed for is free, by the exact test.
+/// `around`: box centres drawn this far from `home` (0: anywhere within the limits).
+void expect_clear_by_is_sound(const CollisionWorld& world, uint64_t seed, int trials, double spread, double around = 0,
+                              const Eigen::VectorXd& home = {}) {
+  const Figure& figure = world.figure();
+  const MotionBound bound(world);
+  Rng rng(seed);
+  FigureState state;
+  LinkMargins margins;
+  int proven = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    Eigen::VectorXd q = figure.random_configuration(rng);
+    if (around > 0) q = (home + around * (q - home).normalized()).cwiseMax(lower(figure)).cwiseMin(upper(figure));
+    // A box over all DOFs, or (for the many-DOF human) over three of them, as a Cspace group's box is.
+    Eigen::VectorXd half = Eigen::VectorXd::Zero(figure.dof_count());
+    if (figure.dof_count() <= 20) {
+      for (int d = 0; d < figure.dof_count(); ++d) half[d] = rng.uniform(0, spread);
+    } else {
+      for (int k = 0; k < 3; ++k) half[static_cast<int>(rng.uniform(0, figure.dof_count()))] = rng.uniform(0, spread);
+    }
+    bound.link_margins(half, margins);
+    forward_kinematics(figure, q, state);
+    if (!world.clear_by(state, world.full_query(), margins, trial % 2 == 0)) continue;
+    ++proven;
+    for (int k = 0; k < 6; ++k) {
+      Eigen::VectorXd p = q;
+      for (int d = 0; d < figure.dof_count(); ++d) p[d] += half[d] * (k == 0 ? (rng.uniform() < 0.5 ? -1 : 1) : rng.uniform(-1, 1));
+      forward_kinematics(figure, p, state);
+      ASSERT_FALSE(world.in_collision_exact(state, world.full_query())) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(proven, trials / 100);  // not vacuous
+}
+
+TEST(ClearBy, ProvenBoxesAreFreeForBaxterOnTheBookshelf) {
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_clear_by_is_sound(world, 3, 1500, 0.05);
+}
+
+TEST(ClearBy, ProvenBoxesAreFreeForTheHumanInTheClutteredRoom) {
+  const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_clear_by_is_sound(world, 5, 1500, 0.05, 0.8, p.start);
+}
+
+TEST(PathCertifier, CertifiedSegmentsAreFreeAtFineStepsAndCollisionsAreExact) {
+  const Problem p = test::baxter_problem(test::kMbmEasy, 2);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  Rng rng(9);
+  FigureState state;
+  int free_segments = 0, colliding = 0, continuous = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const Eigen::VectorXd a = p.figure->random_configuration(rng);
+    const Eigen::VectorXd b = a + 0.3 * (p.figure->random_configuration(rng) - a);
+    const SegmentCertificate c = certifier.segment(a, b);
+    if (c.free) {
+      ++free_segments;
+      continuous += c.continuous;
+      const int steps = static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / 0.002));
+      for (int s = 0; s <= steps; ++s) {
+        forward_kinematics(*p.figure, a + (b - a) * (double(s) / steps), state);
+        ASSERT_FALSE(world.in_collision_exact(state, world.full_query())) << "trial " << trial << " step " << s;
+      }
+    } else {
+      ++colliding;
+      forward_kinematics(*p.figure, a + (b - a) * c.collision_at, state);
+      EXPECT_TRUE(world.in_collision_exact(state, world.full_query()));
+    }
+  }
+  EXPECT_GT(free_segments, 10);
+  EXPECT_GT(colliding, 10);
+  EXPECT_GT(continuous, 0);
+}
+
+TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  Rng rng(4);
+  FigureState state;
+  // A colliding configuration between two free ones.
+  Eigen::VectorXd hit;
+  do {
+    hit = p.figure->random_configuration(rng);
+    forward_kinematics(*p.figure, hit, state);
+  } while (!world.in_collision_exact(state, world.full_query()));
+  const TrajectoryCertificate c = certify_trajectory(certifier, {p.start, hit, p.goal});
+  EXPECT_FALSE(c.certified);
+  EXPECT_EQ(c.failed_segment, 0);
+  EXPECT_FALSE(c.contact.empty());
+  const TrajectoryCertificate ends = certify_trajectory(certifier, {p.start});
+  EXPECT_TRUE(ends.certified);
+}
+
+}  // namespace
+}  // namespace anthroplan
