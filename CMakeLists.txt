@@ -19,6 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(NLopt REQUIRED)
 find_package(Threads REQUIRED)
 
 # core: shared vocabulary (poses, errors, rng). Header-mostly.
@@ -49,13 +50,21 @@ target_link_libraries(anthroplan_scene PUBLIC anthroplan_collision PRIVATE yaml-
 add_library(anthroplan_cspace lib/cspace/cspace_grid.cpp lib/cspace/group_search.cpp)
 target_link_libraries(anthroplan_cspace PUBLIC anthroplan_core PRIVATE Threads::Threads)
 
+# metrics: how good a trajectory is (lengths, clearance, smoothness, reversals, duration), for every planner.
+add_library(anthroplan_metrics lib/metrics/path_metrics.cpp)
+target_link_libraries(anthroplan_metrics PUBLIC anthroplan_collision)
+
 # planner: grouping scheme, sequential and control algorithms, parameter chain, playback, backtracking.
 add_library(anthroplan_planner lib/planner/grouping.cpp lib/planner/planner.cpp lib/planner/local_repair.cpp)
-target_link_libraries(anthroplan_planner PUBLIC anthroplan_scene anthroplan_cspace)
+target_link_libraries(anthroplan_planner PUBLIC anthroplan_scene anthroplan_cspace anthroplan_metrics)
+
+# smoothing: shortcuts and the NLopt stage (the only place that includes NLopt).
+add_library(anthroplan_smoothing lib/smoothing/smoothing.cpp lib/smoothing/smooth_plan.cpp)
+target_link_libraries(anthroplan_smoothing PUBLIC anthroplan_planner PRIVATE NLopt::nlopt)
 
 # io: result records.
 add_library(anthroplan_io lib/io/result_record.cpp)
-target_link_libraries(anthroplan_io PUBLIC anthroplan_planner)
+target_link_libraries(anthroplan_io PUBLIC anthroplan_smoothing)
 
 # cli: the anthroplan command.
 add_executable(anthroplan lib/cli/main.cpp lib/cli/problem_options.cpp lib/cli/check_command.cpp lib/cli/plan_command.cpp)

@@ -42,8 +42,11 @@ done
   echo
   echo "## Plans (anthroplan plan, default settings): result records in plans/"
   echo
-  echo "| problem | status | certified | time (s) | points | backtracks | length | min clearance (m) |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "Planner output, then after smoothing (--smooth nlopt, the default): joint-space length (rad), smoothness"
+  echo "(sum of squared second differences at uniform time), minimum clearance (m)."
+  echo
+  echo "| problem | status | certificate | time (s) | plan (s) | smoothing (s) | repairs | length raw / smoothed | smoothness raw / smoothed | min clearance raw / smoothed |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
 } >> "$summary"
 for p in "$root"/data/problems/*.yaml; do
   name=$(basename "$p" .yaml)
@@ -57,13 +60,16 @@ for p in "$root"/data/problems/*.yaml; do
 import json, sys
 r = json.load(open(sys.argv[1]))
 m = r["metrics"]
+raw = r["smoothing"]["raw_metrics"] or m
 fmt = lambda v, f: "-" if v is None else format(v, f)
-print(f"| {sys.argv[2]} | {r['status']} | {m['certified']} | {r['times_s']['total']:.2f} | "
-      f"{len(r['joint_trajectory']['points'])} | {r['counts']['backtracks']} | {fmt(m['length_rad'], '.2f')} | "
-      f"{fmt(m['min_clearance_m'], '.4f')} |")
+both = lambda key, f: f"{fmt(raw[key], f)} / {fmt(m[key], f)}"
+t = r["times_s"]
+print(f"| {sys.argv[2]} | {r['status']} | {m['certificate']} | {t['total']:.2f} | {t['total'] - t['smoothing']:.2f} | "
+      f"{t['smoothing']:.2f} | {m['repairs']} | {both('length_rad', '.2f')} | {both('smoothness', '.4f')} | "
+      f"{both('min_clearance_m', '.4f')} |")
 PY
   else
-    echo "| $name | error (exit $rc) | | | | | | |" >> "$summary"
+    echo "| $name | error (exit $rc) | | | | | | | | |" >> "$summary"
     bad=$((bad + 1))
   fi
 done

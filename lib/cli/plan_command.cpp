@@ -8,6 +8,7 @@
 #include "cli/problem_options.h"
 #include "core/error.h"
 #include "io/result_record.h"
+#include "smoothing/smooth_plan.h"
 #include "planner/planner.h"
 
 namespace anthroplan::cli {
@@ -32,6 +33,9 @@ const char* kHelp =
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
+    "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints\n"
+    "  --smoothing-algorithm A    gradient (default: MMA, analytic gradients) or derivative_free (COBYLA)\n"
+    "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.02)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"
     "  --time-limit S             seconds (default 60)\n"
@@ -73,6 +77,7 @@ int plan_command(const std::vector<std::string>& args) {
   return run_command("plan", kHelp, args, [&] {
     ProblemOptions po;
     PlannerSettings settings;
+    SmoothingSettings smoothing;
     std::string output;
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -124,7 +129,16 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--threads") settings.search.threads = to_int(a, value());
       else if (a == "--time-limit") settings.time_limit_s = to_double(a, value());
       else if (a == "--seed") settings.seed = static_cast<uint64_t>(to_int(a, value()));
-      else if (a == "--quiet") quiet = true;
+      else if (a == "--smooth") smoothing.method = parse_smoothing_method(value());
+      else if (a == "--smoothing-algorithm") {
+        const std::string v = value();
+        if (v != "gradient" && v != "derivative_free")
+          throw std::invalid_argument("--smoothing-algorithm expects gradient or derivative_free, not '" + v + "'");
+        smoothing.algorithm = v == "gradient" ? SmoothingSettings::Algorithm::gradient : SmoothingSettings::Algorithm::derivative_free;
+      } else if (a == "--safety-distance") {
+        smoothing.safety_distance_m = to_double(a, value());
+        if (!(smoothing.safety_distance_m >= 0)) throw std::invalid_argument("--safety-distance must be >= 0");
+      } else if (a == "--quiet") quiet = true;
       else throw std::invalid_argument("unknown option '" + a + "'");
     }
     po.validate();
@@ -132,8 +146,14 @@ int plan_command(const std::vector<std::string>& args) {
     const Problem problem = po.load();
     for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
     if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
-    const PlanResult result = plan(problem, settings);
-    write_file_atomically(output, result_record_json(problem, po.label(), settings, result));
+    const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
+    PlanResult result = plan(problem, settings, world);
+    smoothing.seed = settings.seed;
+    smoothing.max_point_step = settings.playback_step;
+    if (settings.progress && result.status == "solved" && smoothing.method != SmoothingSettings::Method::none)
+      settings.progress(std::string("smoothing (") + smoothing_method_name(smoothing.method) + ")");
+    smooth_plan(world, settings.certify_step, smoothing, result);
+    write_file_atomically(output, result_record_json(problem, po.label(), settings, result, smoothing));
     if (!quiet)
       std::cout << problem.name << ": " << result.status << (result.certified ? " (certified)" : "") << " in "
                 << result.time_total_s << " s, " << result.trajectory.size() << " points, " << result.backtracks

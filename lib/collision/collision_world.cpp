@@ -373,6 +373,7 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   };
   std::priority_queue<Node, std::vector<Node>, std::greater<Node>> open;
   double upper = kInf;
+  Vec3 witness_link = Vec3::Zero(), witness_obstacle = Vec3::Zero();
   int evaluations = 0;
   std::vector<EnvironmentGeometry::PieceHit> hits;
   auto evaluate = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -385,6 +386,10 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
     double lower = std::isfinite(reach) ? reach - rho : kInf;
     for (const auto& h : hits) {
       const double d = h.inside ? -h.distance_m : h.distance_m;
+      if (std::max(0.0, d) < upper) {
+        witness_link = centroid;
+        witness_obstacle = h.closest_W;
+      }
       upper = std::min(upper, std::max(0.0, d));
       double lb = d - rho;
       if (!h.inside && h.distance_m > 0 && env_->pieces()[h.piece].convex) {
@@ -408,7 +413,66 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   }
   const double surface_lower = open.empty() ? upper : std::min(upper, open.top().lower);
   const double lower = std::max(sphere_lower, surface_lower);
-  return {lower - kClearanceSlack_m, upper + kClearanceSlack_m};
+  return {lower - kClearanceSlack_m, upper + kClearanceSlack_m, link, witness_link, witness_obstacle};
+}
+
+void CollisionWorld::link_clearance_lower_bounds(const FigureState& state, const CollisionQuery& query,
+                                                 double cutoff_m, std::vector<DistanceBound>& out) const {
+  out.assign(query.env_links_.size(), DistanceBound{cutoff_m, cutoff_m});
+  std::vector<EnvironmentGeometry::PieceHit> hits;
+  std::vector<Vec3> hull_W;
+  for (size_t i = 0; i < query.env_links_.size(); ++i) {
+    const int l = query.env_links_[i];
+    const LinkGeometry& g = links_[l];
+    DistanceBound& b = out[i];
+    if (g.empty()) continue;
+    const Pose& X_WB = state.X_WB[figure_.links()[l].body];
+    const Vec3 centre = transform_point(X_WB, g.bound_B.center);
+    if (env_->clear_of(centre, g.bound_B.radius + cutoff_m)) continue;
+    auto offer = [&](double d, const Vec3& link_point, const Vec3& obstacle_point) {
+      if (d < b.lower_m) {
+        b.lower_m = b.upper_m = d;
+        b.link = l;
+        b.link_point_W = link_point;
+        b.obstacle_point_W = obstacle_point;
+      }
+    };
+    env_->nearby_pieces(centre, g.bound_B.radius + cutoff_m, hits);
+    hull_W.clear();
+    for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
+    bool spheres_needed = false;
+    for (const auto& h : hits) {
+      const ObstaclePiece& piece = env_->pieces()[h.piece];
+      double best = -kInf;
+      Vec3 best_v = Vec3::Zero(), best_n = Vec3::Zero();
+      if (piece.convex && !h.inside)
+        for (const Eigen::Vector4d& pl : piece.planes) {
+          double least = kInf;
+          Vec3 at = Vec3::Zero();
+          for (const Vec3& v : hull_W) {
+            const double s = pl.head<3>().dot(v) - pl[3];
+            if (s < least) {
+              least = s;
+              at = v;
+            }
+          }
+          if (least > best) {
+            best = least;
+            best_v = at;
+            best_n = pl.head<3>();
+          }
+        }
+      if (best > 0) offer(best, best_v, best_v - best * best_n);
+      else spheres_needed = true;
+    }
+    if (!spheres_needed) continue;
+    for (const Sphere& s : g.cover_B.spheres) {
+      const Vec3 c = transform_point(X_WB, s.center);
+      if (env_->clear_of(c, s.radius + b.lower_m)) continue;
+      Vec3 closest;
+      offer(env_->signed_distance(c, b.lower_m + s.radius, &closest) - s.radius, c, closest);
+    }
+  }
 }
 
 double CollisionWorld::sphere_lower_bound(const FigureState& state, int link) const {
@@ -433,7 +497,12 @@ DistanceBound CollisionWorld::clearance(const FigureState& state, const Collisio
   for (const auto& [bound, l] : order) {
     if (bound >= out.upper_m) break;
     const DistanceBound b = link_clearance(state, l, tolerance_m, budget);
-    if (nearest_link && b.upper_m < out.upper_m) *nearest_link = l;
+    if (b.upper_m < out.upper_m) {
+      if (nearest_link) *nearest_link = l;
+      out.link = b.link;
+      out.link_point_W = b.link_point_W;
+      out.obstacle_point_W = b.obstacle_point_W;
+    }
     out.lower_m = std::min(out.lower_m, b.lower_m);
     out.upper_m = std::min(out.upper_m, b.upper_m);
   }

@@ -61,6 +61,11 @@ struct LinkMargins {
 struct DistanceBound {
   double lower_m = 0.0;
   double upper_m = 0.0;
+  /// Where the upper bound is attained (when finite and the link is free): a point on the link's surface
+  /// and the nearest obstacle point to it, world frame; and that link. For distance gradients.
+  int link = -1;
+  Vec3 link_point_W = Vec3::Zero();
+  Vec3 obstacle_point_W = Vec3::Zero();
 };
 
 class CollisionWorld {
@@ -104,6 +109,14 @@ class CollisionWorld {
   /// With `nearest_link`, also the link with the smallest upper bound (-1 when none).
   DistanceBound clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m = 5e-4,
                           int budget = 4000, int* nearest_link = nullptr) const;
+  /// Per environment link of the query (in its order), a lower bound of its clearance that is smooth almost
+  /// everywhere, with its witness (a point of the link and the obstacle point it is measured to), for
+  /// optimization. Per obstacle piece within `cutoff_m`: for a convex piece, the best separating face plane
+  /// (the least signed distance of the link's hull vertices to it, exact when the nearest features are
+  /// that face and a vertex); for any other piece, or where that is not positive, the sphere cover (exact
+  /// point distances from the spheres' centres, minus their radii). `cutoff_m` (link -1) when nothing is nearer.
+  void link_clearance_lower_bounds(const FigureState& state, const CollisionQuery& query, double cutoff_m,
+                                   std::vector<DistanceBound>& out) const;
   /// The sphere-cover lower bound of a link's distance to the environment (exact point distances). O(spheres).
   double sphere_lower_bound(const FigureState& state, int link) const;
   /// The exact distance (CGAL, every vertex-triangle and edge-edge pair) between a link and the environment.

@@ -71,10 +71,37 @@ class Json {
 const char* search_name(GroupSearchSettings::Search s) { return s == GroupSearchSettings::Search::regions ? "regions" : "cells"; }
 const char* evaluation_name(GroupSearchSettings::Evaluation e) { return e == GroupSearchSettings::Evaluation::eager ? "eager" : "lazy"; }
 
+/// The metrics of one trajectory (FORMATS.md's keys, then ours).
+void write_metrics(Json& j, const PathMetrics& m, bool solved) {
+  auto number = [&](const char* key, double v) {
+    j.key(key);
+    solved ? j.value(v) : j.null();  // an unsolved run has no trajectory to measure: null
+  };
+  number("length_rad", m.length_rad);
+  number("min_clearance_m", m.min_clearance_m);
+  number("mean_clearance_m", m.mean_clearance_m);
+  number("jerk", m.jerk);
+  number("smoothness", m.smoothness);
+  number("duration_s", m.duration_s);
+  j.key("reversals");
+  solved ? j.value(m.reversals) : j.null();
+  j.key("end_effector_length_m").begin_object();
+  if (solved)
+    for (const auto& [name, len] : m.end_effector_length_m) j.key(name).value(len);
+  j.end_object();
+}
+
 }  // namespace
 
 std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
                                const PlanResult& r) {
+  SmoothingSettings none;
+  none.method = SmoothingSettings::Method::none;
+  return result_record_json(problem, problem_label, settings, r, none);
+}
+
+std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
+                               const PlanResult& r, const SmoothingSettings& smoothing) {
   const Figure& f = *problem.figure;
   Json j;
   j.begin_object();
@@ -98,6 +125,9 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("playback_step").value(settings.playback_step);
   j.key("certify_step").value(settings.certify_step);
   j.key("time_limit_s").value(settings.time_limit_s);
+  j.key("smooth").value(smoothing_method_name(smoothing.method));
+  j.key("smoothing_algorithm").value(smoothing.algorithm == SmoothingSettings::Algorithm::gradient ? "gradient" : "derivative_free");
+  j.key("safety_distance_m").value(smoothing.safety_distance_m);
   j.end_object();
   j.key("seed").value(settings.seed);
   j.key("status").value(r.status);
@@ -113,7 +143,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("total").value(r.time_total_s);
   j.key("cspace").value(r.time_cspace_s);
   j.key("search").value(r.time_search_s);
-  j.key("smoothing").value(0.0);  // no smoothing stage yet
+  j.key("smoothing").value(r.time_smoothing_s);
   j.key("certify").value(r.time_certify_s);
   j.end_object();
   j.key("counts").begin_object();
@@ -123,20 +153,28 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("backtracks").value(r.backtracks);
   j.end_object();
   j.key("metrics").begin_object();
-  const bool solved = r.status == "solved";  // an unsolved run has no trajectory to measure: null
-  j.key("length_rad");
-  solved ? j.value(r.length) : j.null();
-  j.key("min_clearance_m");
-  solved ? j.value(r.min_clearance_m) : j.null();
-  j.key("mean_clearance_m");
-  solved ? j.value(r.mean_clearance_m) : j.null();
-  j.key("jerk").null();
+  const bool solved = r.status == "solved";
+  write_metrics(j, r.metrics, solved);
   j.key("certified").value(r.certified);
   // Beyond FORMATS.md's keys: how the certificate was obtained ("continuous": the motion bound covers every
   // segment, and certified_max_step_rad is 0; "discrete": some pieces were checked at that step).
   j.key("certified_max_step_rad").value(r.certified_max_step);
   j.key("certificate").value(!r.certified ? "none" : r.certified_continuous ? "continuous" : "discrete");
   j.key("repairs").value(r.repairs);
+  j.end_object();
+  // Beyond FORMATS.md: what the smoothing stage did, and the metrics of the planner's own trajectory.
+  j.key("smoothing").begin_object();
+  j.key("method").value(r.smoothing);
+  j.key("shortcuts").value(r.smoothing_shortcuts);
+  j.key("evaluations").value(r.smoothing_evaluations);
+  j.key("reverted_segments").value(r.smoothing_reverted);
+  j.key("raw_metrics");
+  if (r.smoothing == "none" || !solved) j.null();
+  else {
+    j.begin_object();
+    write_metrics(j, r.raw_metrics, true);
+    j.end_object();
+  }
   j.end_object();
   j.key("joint_trajectory").begin_object();
   j.key("joint_names").begin_array();

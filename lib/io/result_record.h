@@ -3,10 +3,15 @@
 #include <string>
 
 #include "planner/planner.h"
+#include "smoothing/smoothing.h"
 
 namespace anthroplan {
 
 /// The record for one planning run. `problem_label` is what the record names as the problem (its path).
+/// `smoothing`: the settings of the smoothing stage that ran on the result (smooth_plan.h).
+std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
+                               const PlanResult& result, const SmoothingSettings& smoothing);
+/// The same for a result that was not smoothed.
 std::string result_record_json(const Problem& problem, const std::string& problem_label, const PlannerSettings& settings,
                                const PlanResult& result);
 

@@ -28,6 +28,10 @@ struct Joint {
   int mimic_leader = -1;          ///< index into Figure::joints() of the leader; -1 when not mimic
   double mimic_multiplier = 1.0, mimic_offset = 0.0;
   bool is_base = false;           ///< a virtual base joint, not from the URDF
+  /// Velocity limit (rad/s or m/s): the URDF's <limit velocity>, when positive; otherwise 1 rad/s for
+  /// rotations and 0.5 m/s for translations (base joints included).
+  double velocity = 0.0;
+  double velocity_limit() const { return velocity > 0 ? velocity : type == JointType::prismatic ? 0.5 : 1.0; }
 };
 
 struct Link {
@@ -69,6 +73,7 @@ class Figure {
   int dof_joint(int dof) const { return dof_joint_[dof]; }
   double lower(int dof) const { return joints_[dof_joint_[dof]].lower; }
   double upper(int dof) const { return joints_[dof_joint_[dof]].upper; }
+  double velocity_limit(int dof) const { return joints_[dof_joint_[dof]].velocity_limit(); }
   /// Index of the DOF named `name`, or -1.
   int find_dof(const std::string& name) const;
   /// Index of the link named `name`, or -1.

@@ -352,6 +352,7 @@ Figure load_figure(const FigureSource& source) {
             throw InputError(path, line_of_joint(uj->name), "joint '" + uj->name +
                                                                 "': expected revolute, continuous, prismatic or fixed");
           }
+          if (uj->limits && uj->limits->velocity > 0) J.velocity = uj->limits->velocity;
           bodies.push_back(Body{});
           const int child_body = static_cast<int>(bodies.size()) - 1;
           J.child_body = child_body;

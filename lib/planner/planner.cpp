@@ -70,9 +70,8 @@ std::vector<GroupSpec> named_groups(const Problem& problem) {
 
 class Planner {
  public:
-  Planner(const Problem& problem, const PlannerSettings& settings)
-      : problem_(problem), figure_(*problem.figure), settings_(settings),
-        world_(figure_, problem.scene.environment, problem.scene.allowed), bound_(world_),
+  Planner(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world)
+      : problem_(problem), figure_(*problem.figure), settings_(settings), world_(world), bound_(world_),
         groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {}
 
   PlanResult run() {
@@ -114,7 +113,7 @@ class Planner {
       for (const auto& f : assumed_failures_) groups += (groups.empty() ? "" : "; ") + f;
       r.failure_reason = groups + "; local repair of the straight-line motion failed: " + r.failure_reason;
     }
-    if (r.status == "solved") measure(r);
+    if (r.status == "solved") r.metrics = measure_path(world_, r.trajectory);
     r.collision_checks = world_.checks();
     r.time_total_s = seconds_since(t0);
     return r;
@@ -471,24 +470,10 @@ class Planner {
     r.time_certify_s = seconds_since(tc);
   }
 
-  void measure(PlanResult& r) const {
-    FigureState state;
-    double sum = 0;
-    r.min_clearance_m = 1e300;
-    for (size_t i = 0; i < r.trajectory.size(); ++i) {
-      if (i > 0) r.length += (r.trajectory[i] - r.trajectory[i - 1]).norm();
-      forward_kinematics(figure_, r.trajectory[i], state);
-      const double c = world_.clearance(state, world_.full_query(), 2e-3, 300).lower_m;
-      r.min_clearance_m = std::min(r.min_clearance_m, c);
-      sum += c;
-    }
-    r.mean_clearance_m = r.trajectory.empty() ? 0 : sum / r.trajectory.size();
-  }
-
   const Problem& problem_;
   const Figure& figure_;
   PlannerSettings settings_;
-  CollisionWorld world_;
+  const CollisionWorld& world_;
   MotionBound bound_;
   std::vector<GroupSpec> groups_;
   std::vector<ParameterizedPath> paths_;
@@ -499,6 +484,13 @@ class Planner {
 
 }  // namespace
 
-PlanResult plan(const Problem& problem, const PlannerSettings& settings) { return Planner(problem, settings).run(); }
+PlanResult plan(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world) {
+  return Planner(problem, settings, world).run();
+}
+
+PlanResult plan(const Problem& problem, const PlannerSettings& settings) {
+  const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
+  return plan(problem, settings, world);
+}
 
 }  // namespace anthroplan

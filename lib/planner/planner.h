@@ -10,6 +10,7 @@
 
 #include "collision/collision_world.h"
 #include "cspace/group_search.h"
+#include "metrics/path_metrics.h"
 #include "planner/grouping.h"
 #include "scene/problem.h"
 
@@ -63,11 +64,19 @@ struct PlanResult {
   int64_t cells = 0;
   int regions = 0, backtracks = 0;
   std::vector<GroupOutcome> groups;
-  double length = 0.0, min_clearance_m = 0.0, mean_clearance_m = 0.0;
+  PathMetrics metrics;             ///< of the trajectory returned (after smoothing, when it ran)
+  /// Smoothing (smoothing/smooth_plan.h), when it ran: the method, the metrics before it, its work.
+  std::string smoothing = "none";
+  PathMetrics raw_metrics;
+  double time_smoothing_s = 0.0;
+  int smoothing_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
 };
 
 /// Plans the problem. Expected failures are results (status and failure); misuse throws
 /// std::invalid_argument (e.g. a joint in no group whose start and goal differ).
 PlanResult plan(const Problem& problem, const PlannerSettings& settings);
+/// The same in a collision world the caller owns (of the problem's figure, environment and allowed
+/// collisions), so that later stages (smoothing) reuse what it prepared.
+PlanResult plan(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world);
 
 }  // namespace anthroplan

@@ -95,11 +95,15 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   std::ifstream in(out);
   const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const char* field : {"\"format\":\"anthroplan-result/1\"", "\"status\":\"solved\"", "\"certified\":true",
-                            "\"joint_names\":[\"base_x\",\"base_y\",\"base_yaw\"", "\"evaluation\":\"lazy\""})
+                            "\"joint_names\":[\"base_x\",\"base_y\",\"base_yaw\"", "\"evaluation\":\"lazy\"",
+                            "\"smooth\":\"nlopt\"", "\"method\":\"nlopt\"", "\"raw_metrics\":{\"length_rad\":",
+                            "\"certificate\":\"continuous\"", "\"smoothness\":", "\"duration_s\":", "\"reversals\":"})
     EXPECT_NE(record.find(field), std::string::npos) << field;
   const std::string bad = dir.path() + "/bad.json";
-  EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " --resolution x",
-                           test::kData).exit_code, 2);
+  for (const char* option : {"--resolution x", "--smooth spline", "--safety-distance -1", "--smoothing-algorithm newton",
+                             "--repair maybe", "--block-classification 1", "--lookahead yes"})
+    EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " " + option,
+                             test::kData).exit_code, 2) << option;
   EXPECT_EQ(run_anthroplan("plan " + test::kTestData + "/broken/problem_unknown_key/problem.yaml -o " + bad,
                            test::kData).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(bad));

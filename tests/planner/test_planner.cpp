@@ -137,7 +137,7 @@ TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
     EXPECT_TRUE(r.certified);
     EXPECT_LE(r.certified_max_step, s.certify_step + 1e-12);
     EXPECT_EQ(r.certified_max_step == 0.0, r.certified_continuous);
-    EXPECT_GE(r.min_clearance_m, -1e-6);
+    EXPECT_GE(r.metrics.min_clearance_m, -1e-6);
     ASSERT_GE(r.trajectory.size(), 2u);
     EXPECT_LE((r.trajectory.front() - p.start).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LE((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-9);

@@ -1,0 +1,32 @@
+#pragma once
+/// How good a trajectory is, whichever planner made it: lengths, clearance, smoothness, back-up motions,
+/// duration. The trajectory is a list of configurations joined by straight joint-space segments.
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "collision/collision_world.h"
+
+namespace anthroplan {
+
+struct PathMetrics {
+  double length_rad = 0.0;        ///< sum of the Euclidean norms of the joint-space steps (translations in m)
+  /// Workspace path length (m) of each end effector: the links at the leaves of the kinematic tree that
+  /// have geometry, with their names. Measured at the trajectory's points.
+  std::vector<std::pair<std::string, double>> end_effector_length_m;
+  double min_clearance_m = 0.0;   ///< figure to environment, smallest over the points (a lower bound)
+  double mean_clearance_m = 0.0;  ///< mean over the points
+  /// Sum of squared second (smoothness) and third (jerk) differences of the trajectory timed at the joint
+  /// velocity limits and resampled at kUniformSamples equal time steps (rad^2).
+  double smoothness = 0.0;
+  double jerk = 0.0;
+  int reversals = 0;              ///< sign changes of a joint's velocity, summed over joints (back-ups)
+  double duration_s = 0.0;        ///< each segment at the speed of its slowest joint against its limit
+  static constexpr int kUniformSamples = 200;
+};
+
+/// Measures `trajectory` (at least one point). Clearance uses CollisionWorld::clearance at every point.
+PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory);
+
+}  // namespace anthroplan

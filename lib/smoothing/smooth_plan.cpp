@@ -1,0 +1,31 @@
+#include "smoothing/smooth_plan.h"
+
+#include <chrono>
+
+namespace anthroplan {
+
+void smooth_plan(const CollisionWorld& world, double certify_step, const SmoothingSettings& settings, PlanResult& r) {
+  r.smoothing = smoothing_method_name(settings.method);
+  if (settings.method == SmoothingSettings::Method::none || r.status != "solved" || !r.certified) return;
+  const PathCertifier certifier(world, world.full_query(), certify_step);
+  const SmoothingResult s = smooth_trajectory(certifier, r.trajectory, settings);
+  r.time_smoothing_s = s.time_s;
+  r.smoothing_shortcuts = s.shortcuts;
+  r.smoothing_evaluations = s.evaluations;
+  r.smoothing_reverted = s.reverted_segments;
+  const auto tc = std::chrono::steady_clock::now();
+  const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
+  r.time_certify_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+  if (!c.certified) {  // a smoother bug; keep the planner's certified trajectory
+    r.smoothing += " (rejected: " + c.contact + ")";
+    return;
+  }
+  r.raw_metrics = r.metrics;
+  r.trajectory = s.trajectory;
+  r.certified_continuous = c.continuous;
+  r.certified_max_step = c.max_discrete_step;
+  r.metrics = measure_path(world, r.trajectory);
+  r.time_total_s += s.time_s;
+}
+
+}  // namespace anthroplan

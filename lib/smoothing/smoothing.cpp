@@ -1,0 +1,204 @@
+#include "smoothing/smoothing.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "collision/motion_bound.h"
+#include "smoothing/waypoint_problem.h"
+
+namespace anthroplan {
+
+namespace {
+
+using Path = std::vector<Eigen::VectorXd>;
+
+/// Splits every segment into equal pieces no longer than `step` (Euclidean norm, or max norm with
+/// `max_norm`): the same motion, more points.
+Path densify(const Path& p, double step, bool max_norm) {
+  Path out{p.front()};
+  for (size_t i = 1; i < p.size(); ++i) {
+    const Eigen::VectorXd d = p[i] - p[i - 1];
+    const double len = max_norm ? d.cwiseAbs().maxCoeff() : d.norm();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / step - 1e-12)));
+    for (int k = 1; k <= pieces; ++k) out.push_back(p[i - 1] + d * (static_cast<double>(k) / pieces));
+  }
+  out.back() = p.back();
+  return out;
+}
+
+int shortcut(const PathCertifier& c, Path& path, int tries, Rng& rng) {
+  int taken = 0;
+  for (int t = 0; t < tries && path.size() > 2; ++t) {
+    const int n = static_cast<int>(path.size());
+    int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
+    if (i > j) std::swap(i, j);
+    if (j - i < 2) continue;
+    if (c.segment(path[i], path[j]).free) {
+      path.erase(path.begin() + i + 1, path.begin() + j);
+      ++taken;
+    }
+  }
+  return taken;
+}
+
+double objective_callback(unsigned n, const double* x, double* grad, void* data) {
+  return static_cast<WaypointProblem*>(data)->objective(x, grad);
+}
+
+void constraint_callback(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  static_cast<WaypointProblem*>(data)->constraint_values(x, result, grad);
+}
+
+const char* nlopt_result_name(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "success";
+    case nlopt::STOPVAL_REACHED: return "stopval_reached";
+    case nlopt::FTOL_REACHED: return "ftol_reached";
+    case nlopt::XTOL_REACHED: return "xtol_reached";
+    case nlopt::MAXEVAL_REACHED: return "maxeval_reached";
+    case nlopt::MAXTIME_REACHED: return "maxtime_reached";
+    default: return "failure";
+  }
+}
+
+}  // namespace
+
+const char* smoothing_method_name(SmoothingSettings::Method m) {
+  switch (m) {
+    case SmoothingSettings::Method::none: return "none";
+    case SmoothingSettings::Method::shortcut: return "shortcut";
+    case SmoothingSettings::Method::nlopt: return "nlopt";
+  }
+  return "none";
+}
+
+SmoothingSettings::Method parse_smoothing_method(const std::string& name) {
+  if (name == "none") return SmoothingSettings::Method::none;
+  if (name == "shortcut") return SmoothingSettings::Method::shortcut;
+  if (name == "nlopt") return SmoothingSettings::Method::nlopt;
+  throw std::invalid_argument("smoothing method must be none, shortcut or nlopt, not '" + name + "'");
+}
+
+SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  SmoothingResult out;
+  out.trajectory = trajectory;
+  auto finish = [&](Path p) {
+    out.trajectory = densify(p, s.max_point_step, true);
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  };
+  if (s.method == SmoothingSettings::Method::none || trajectory.size() < 3) {
+    out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+  Rng rng(s.seed);
+  Path path = trajectory;
+  out.shortcuts = shortcut(certifier, path, s.shortcut_tries, rng);
+  if (s.method == SmoothingSettings::Method::shortcut) return finish(path);
+
+  // Waypoints: the shortcut path with its segments split to about `waypoints` pieces in all.
+  double total = 0;
+  for (size_t i = 1; i < path.size(); ++i) total += (path[i] - path[i - 1]).norm();
+  if (!(total > 0)) return finish(path);
+  WaypointProblem wp;
+  wp.certifier = &certifier;
+  wp.P = densify(path, total / std::max(2, s.waypoints), false);
+  const Figure& figure = certifier.world().figure();
+  for (int d = 0; d < figure.dof_count(); ++d) {
+    double lo = wp.P.front()[d], hi = lo;
+    for (const auto& q : wp.P) {
+      lo = std::min(lo, q[d]);
+      hi = std::max(hi, q[d]);
+    }
+    if (hi - lo > 1e-9) wp.active.push_back(d);
+  }
+  if (wp.active.empty() || wp.P.size() < 3) return finish(path);
+  const MotionBound bound(certifier.world());
+  std::vector<int> moving_links;
+  for (int l : certifier.world().full_query().environment_links()) {
+    double c = 0;
+    for (int d : wp.active) c += bound.coefficients()(l, d);
+    if (c > 0) moving_links.push_back(l);
+  }
+  wp.moving = certifier.world().make_query(moving_links, {});
+  // Required of each link: the safety distance, or its least clearance along the input where that was less
+  // (the ends may lie closer than the safety distance; shortcuts may have cut closer: the optimization
+  // restores it).
+  const int m = static_cast<int>(wp.P.size());
+  wp.cutoff = s.safety_distance_m + 0.05;
+  wp.required.assign(moving_links.size(), s.safety_distance_m);
+  std::vector<double> value;
+  for (const auto& q : densify(trajectory, s.max_point_step, true)) {
+    wp.clearances(q, value, nullptr);
+    for (size_t l = 0; l < value.size(); ++l) wp.required[l] = std::min(wp.required[l], value[l]);
+  }
+  for (double& r : wp.required) r -= 1e-6;
+  const int n = wp.vars();
+  std::vector<double> x(n), lo(n), hi(n);
+  for (int k = 1; k + 1 < m; ++k)
+    for (size_t a = 0; a < wp.active.size(); ++a) {
+      const int i = (k - 1) * static_cast<int>(wp.active.size()) + static_cast<int>(a);
+      x[i] = wp.P[k][wp.active[a]];
+      lo[i] = figure.lower(wp.active[a]);
+      hi[i] = figure.upper(wp.active[a]);
+      x[i] = std::clamp(x[i], lo[i], hi[i]);
+    }
+  nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_MMA : nlopt::LN_COBYLA, n);
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_min_objective(objective_callback, &wp);
+  opt.add_inequality_mconstraint(constraint_callback, &wp, std::vector<double>(wp.constraints(), 1e-5));
+  opt.set_maxeval(s.max_evaluations);
+  opt.set_xtol_rel(1e-5);
+  if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
+  std::vector<double> best = x;
+  double objective = 0;
+  try {
+    out.nlopt_result = nlopt_result_name(opt.optimize(x, objective));
+    best = x;
+  } catch (const nlopt::roundoff_limited&) {
+    out.nlopt_result = "roundoff_limited";
+    best = x;
+  } catch (const std::exception&) {
+    out.nlopt_result = "failure";  // keep the input waypoints
+  }
+  out.evaluations = wp.evaluations;
+
+  // Re-certification: a segment that fails goes back to its unsmoothed form (its ends back to the input
+  // waypoints, which the input's certified segments join), until every segment passes.
+  Path w(m);
+  for (int k = 0; k < m; ++k) w[k] = wp.waypoint(best.data(), k);
+  std::vector<char> reverted(m, 0), segment_ok(m - 1, 0);
+  reverted.front() = reverted.back() = 1;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int k = 0; k + 1 < m; ++k) {
+      if (segment_ok[k]) continue;
+      const Eigen::VectorXd& a = reverted[k] ? wp.P[k] : w[k];
+      const Eigen::VectorXd& b = reverted[k + 1] ? wp.P[k + 1] : w[k + 1];
+      if ((reverted[k] && reverted[k + 1]) || certifier.segment(a, b).free) {
+        segment_ok[k] = 1;
+        continue;
+      }
+      ++out.reverted_segments;
+      for (int e : {k, k + 1}) {
+        if (reverted[e]) continue;
+        reverted[e] = 1;
+        if (e > 0) segment_ok[e - 1] = 0;
+        if (e + 1 < m) segment_ok[e] = 0;
+      }
+      segment_ok[k] = 1;
+      changed = true;
+    }
+  }
+  Path result(m);
+  for (int k = 0; k < m; ++k) result[k] = reverted[k] ? wp.P[k] : w[k];
+  return finish(result);
+}
+
+}  // namespace anthroplan

@@ -1,0 +1,45 @@
+#pragma once
+/// Post-processing of a certified trajectory (the paper's future work): shortcuts in the full configuration
+/// space, then an NLopt optimization of the interior waypoints of the whole-body trajectory, then
+/// re-certification, where a segment that fails goes back to its unsmoothed form. Every trajectory it returns
+/// is certified by the PathCertifier it is given and lies within the joint limits. Deterministic for a seed.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "collision/path_certificate.h"
+
+namespace anthroplan {
+
+struct SmoothingSettings {
+  enum class Method { none, shortcut, nlopt } method = Method::nlopt;
+  /// NLopt: gradient-based (MMA with analytic gradients) or derivative-free (COBYLA), for the ablation.
+  enum class Algorithm { gradient, derivative_free } algorithm = Algorithm::gradient;
+  /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or the
+  /// least clearance along the input where that was less (measured by sphere covers: lower bounds).
+  double safety_distance_m = 0.02;
+  int shortcut_tries = 300;
+  int waypoints = 24;              ///< about this many segments in the optimized trajectory
+  int max_evaluations = 120;      ///< NLopt evaluations (a count, not a time: results stay deterministic)
+  double max_point_step = 0.05;    ///< the output is resampled so that no joint moves more between points
+  uint64_t seed = 1;
+};
+
+struct SmoothingResult {
+  std::vector<Eigen::VectorXd> trajectory;
+  int shortcuts = 0;               ///< shortcuts taken
+  int evaluations = 0;             ///< NLopt objective evaluations
+  int reverted_segments = 0;       ///< optimized segments that failed certification and went back
+  std::string nlopt_result;        ///< NLopt's return code, when it ran
+  double time_s = 0.0;
+};
+
+/// Smooths `trajectory` (certified by `certifier`, first and last points fixed). `limits`: per DOF [lo, hi].
+SmoothingResult smooth_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
+                                  const SmoothingSettings& settings);
+
+/// "none", "shortcut", "nlopt"; and back (throws std::invalid_argument for anything else).
+const char* smoothing_method_name(SmoothingSettings::Method m);
+SmoothingSettings::Method parse_smoothing_method(const std::string& name);
+
+}  // namespace anthroplan

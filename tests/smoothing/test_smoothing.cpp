@@ -1,0 +1,147 @@
+// The smoothing stage: its gradients, its certificate, its determinism, and what it does to the shipped plans.
+#include <gtest/gtest.h>
+
+#include "collision/motion_bound.h"
+#include "planner/planner.h"
+#include "scene/problem.h"
+#include "smoothing/smooth_plan.h"
+#include "smoothing/waypoint_problem.h"
+#include "test_support.h"
+
+namespace anthroplan {
+namespace {
+
+struct Planned {
+  Problem problem;
+  std::unique_ptr<CollisionWorld> world;
+  PlanResult result;
+  explicit Planned(const std::string& name) : problem(load_problem(test::kData + "/problems/" + name + ".yaml")) {
+    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
+    result = plan(problem, PlannerSettings{}, *world);
+  }
+};
+
+/// A waypoint problem over the planner's trajectory, every DOF that moves active, all links required to keep
+/// 5 cm.
+WaypointProblem waypoint_problem(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& path) {
+  WaypointProblem wp;
+  wp.certifier = &certifier;
+  for (size_t i = 0; i < path.size(); i += std::max<size_t>(1, path.size() / 10)) wp.P.push_back(path[i]);
+  wp.P.push_back(path.back());
+  const Figure& f = certifier.world().figure();
+  for (int d = 0; d < f.dof_count(); ++d)
+    if (std::abs(path.front()[d] - path.back()[d]) > 1e-6) wp.active.push_back(d);
+  std::vector<int> links;
+  for (int l : certifier.world().full_query().environment_links()) links.push_back(l);
+  wp.moving = certifier.world().make_query(links, {});
+  wp.required.assign(links.size(), 0.05);
+  wp.cutoff = 0.3;
+  return wp;
+}
+
+std::vector<double> variables(const WaypointProblem& wp) {
+  std::vector<double> x;
+  for (int k = 1; k + 1 < static_cast<int>(wp.P.size()); ++k)
+    for (int d : wp.active) x.push_back(wp.P[k][d]);
+  return x;
+}
+
+TEST(WaypointProblem, ObjectiveGradientAgreesWithFiniteDifferences) {
+  Planned p("bomb_robot_clutter");
+  ASSERT_EQ(p.result.status, "solved");
+  const PathCertifier certifier(*p.world, p.world->full_query(), 0.01);
+  WaypointProblem wp = waypoint_problem(certifier, p.result.trajectory);
+  std::vector<double> x = variables(wp), grad(x.size());
+  wp.objective(x.data(), grad.data());
+  for (size_t i = 0; i < x.size(); i += 3) {
+    const double h = 1e-6;
+    std::vector<double> xp = x, xm = x;
+    xp[i] += h;
+    xm[i] -= h;
+    const double fd = (wp.objective(xp.data(), nullptr) - wp.objective(xm.data(), nullptr)) / (2 * h);
+    EXPECT_NEAR(grad[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << i;
+  }
+}
+
+TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferences) {
+  Planned p("bomb_robot_clutter");
+  ASSERT_EQ(p.result.status, "solved");
+  const PathCertifier certifier(*p.world, p.world->full_query(), 0.01);
+  const WaypointProblem wp = waypoint_problem(certifier, p.result.trajectory);
+  int compared = 0;
+  std::vector<double> value, plus, minus;
+  std::vector<Eigen::VectorXd> gradients;
+  for (size_t k = 1; k + 1 < wp.P.size(); ++k) {
+    wp.clearances(wp.P[k], value, &gradients);
+    for (size_t l = 0; l < value.size(); ++l) {
+      if (!(value[l] < wp.cutoff - 0.05)) continue;  // no witness within reach
+      for (size_t a = 0; a < wp.active.size(); ++a) {
+        const double h = 1e-6;
+        Eigen::VectorXd qp = wp.P[k], qm = wp.P[k];
+        qp[wp.active[a]] += h;
+        qm[wp.active[a]] -= h;
+        wp.clearances(qp, plus, nullptr);
+        wp.clearances(qm, minus, nullptr);
+        const double fd = (plus[l] - minus[l]) / (2 * h);
+        // The lower bound is piecewise smooth: compare where the witness does not switch within +-h.
+        if (std::abs((plus[l] - value[l]) - (value[l] - minus[l])) > 1e-9) continue;
+        EXPECT_NEAR(gradients[l][a], fd, 1e-4) << "waypoint " << k << " link " << l << " dof " << wp.active[a];
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 20);
+}
+
+TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnTheShippedPlans) {
+  for (const char* name : {"bomb_robot_clutter", "two_apertures", "human_clutter", "box_reach"}) {
+    SCOPED_TRACE(name);
+    Planned p(name);
+    ASSERT_EQ(p.result.status, "solved");
+    SmoothingSettings s;
+    PlanResult a = p.result, b = p.result;
+    smooth_plan(*p.world, 0.01, s, a);
+    smooth_plan(*p.world, 0.01, s, b);
+    EXPECT_EQ(a.smoothing, "nlopt");
+    EXPECT_TRUE(a.certified);
+    ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+    for (size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory[i], b.trajectory[i]);
+    // An independent replay of the smoothed trajectory at 0.005 steps with the exact backend.
+    FigureState state;
+    for (size_t i = 0; i + 1 < a.trajectory.size(); ++i) {
+      const Eigen::VectorXd& qa = a.trajectory[i];
+      const Eigen::VectorXd& qb = a.trajectory[i + 1];
+      EXPECT_TRUE(p.problem.figure->within_limits(qa, 1e-9));
+      const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / 0.005)));
+      for (int k = 0; k <= steps; ++k) {
+        forward_kinematics(*p.problem.figure, qa + (qb - qa) * (double(k) / steps), state);
+        ASSERT_FALSE(p.world->in_collision_exact(state, p.world->full_query())) << "segment " << i;
+      }
+    }
+    EXPECT_LE((a.trajectory.front() - p.problem.start).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE((a.trajectory.back() - p.problem.goal).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(a.metrics.smoothness, a.raw_metrics.smoothness);
+    EXPECT_LT(a.metrics.length_rad, a.raw_metrics.length_rad);
+    EXPECT_GE(a.metrics.min_clearance_m, std::min(s.safety_distance_m, a.raw_metrics.min_clearance_m) - 1e-3);
+  }
+}
+
+TEST(Smoothing, NoneLeavesThePlanAsItIsAndShortcutOnlyShortens) {
+  Planned p("bomb_robot_simple");
+  ASSERT_EQ(p.result.status, "solved");
+  SmoothingSettings s;
+  s.method = SmoothingSettings::Method::none;
+  PlanResult none = p.result;
+  smooth_plan(*p.world, 0.01, s, none);
+  EXPECT_EQ(none.trajectory, p.result.trajectory);
+  s.method = SmoothingSettings::Method::shortcut;
+  PlanResult cut = p.result;
+  smooth_plan(*p.world, 0.01, s, cut);
+  EXPECT_TRUE(cut.certified);
+  EXPECT_LT(cut.metrics.length_rad, cut.raw_metrics.length_rad);
+  EXPECT_EQ(cut.smoothing_evaluations, 0);
+  EXPECT_THROW(parse_smoothing_method("spline"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace anthroplan
