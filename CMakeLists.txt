@@ -20,6 +20,7 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
 
 # core: shared vocabulary (poses, errors, rng). Header-mostly.
@@ -62,13 +63,20 @@ target_link_libraries(anthroplan_planner PUBLIC anthroplan_scene anthroplan_cspa
 add_library(anthroplan_smoothing lib/smoothing/smoothing.cpp lib/smoothing/smooth_plan.cpp)
 target_link_libraries(anthroplan_smoothing PUBLIC anthroplan_planner PRIVATE NLopt::nlopt)
 
+# baselines: OMPL's planners on the same figure, collision world, certificate and metrics (the only place that
+# includes OMPL).
+add_library(anthroplan_baselines lib/baselines/ompl_planner.cpp)
+target_include_directories(anthroplan_baselines SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+# libompl alone: the Boost libraries its config also lists are its own dependencies, not ours.
+target_link_libraries(anthroplan_baselines PUBLIC anthroplan_planner PRIVATE $CACHE{OMPL_LIBRARIES})
+
 # io: result records.
 add_library(anthroplan_io lib/io/result_record.cpp)
 target_link_libraries(anthroplan_io PUBLIC anthroplan_smoothing)
 
 # cli: the anthroplan command.
 add_executable(anthroplan lib/cli/main.cpp lib/cli/problem_options.cpp lib/cli/check_command.cpp lib/cli/plan_command.cpp)
-target_link_libraries(anthroplan PRIVATE anthroplan_io)
+target_link_libraries(anthroplan PRIVATE anthroplan_io anthroplan_baselines)
 
 # The MotionBenchMaker problems ship as one archive; unpacked into the build tree for tests and benchmarks.
 set(ANTHROPLAN_MBM_DIR ${CMAKE_BINARY_DIR}/mbm)

@@ -4,5 +4,5 @@ target_compile_definitions(anthroplan_bench PRIVATE ANTHROPLAN_DATA_DIR="${CMAKE
   ANTHROPLAN_MBM_DIR="${ANTHROPLAN_MBM_DIR}")
 
 add_executable(anthroplan_planner_bench planner_bench.cpp)
-target_link_libraries(anthroplan_planner_bench PRIVATE anthroplan_planner benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(anthroplan_planner_bench PRIVATE anthroplan_baselines benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(anthroplan_planner_bench PRIVATE ANTHROPLAN_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

@@ -1,9 +1,11 @@
 // Plan time for every shipped problem and Cspace cells classified per second (make bench). Each problem is
-// planned with the default settings (regions, eager, 32 cells per axis) and with lazy cell search.
+// planned with the default settings (regions, eager, 32 cells per axis), with lazy cell search, and, side by
+// side in the same run, with OMPL's RRTConnect (same collision world and certificate; 10 s limit).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "baselines/ompl_planner.h"
 #include "planner/planner.h"
 
 namespace anthroplan::bench {
@@ -29,6 +31,20 @@ void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
   st.counters["solved"] = solved ? 1 : 0;
 }
 
+void plan_problem_ompl(benchmark::State& st, const std::string& path, const std::string& planner) {
+  const Problem problem = load_problem(path);
+  const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
+  OmplSettings settings;
+  settings.planner = planner;
+  int solved = 0, runs = 0;
+  for (auto _ : st) {
+    const PlanResult r = plan_with_ompl(problem, settings, world);
+    solved += r.status == "solved" && r.certified;
+    ++runs;
+  }
+  st.counters["solved"] = runs ? static_cast<double>(solved) / runs : 0;
+}
+
 const int registered = [] {
   std::vector<std::filesystem::path> problems;
   for (const auto& e : std::filesystem::directory_iterator(ANTHROPLAN_DATA_DIR "/problems"))
@@ -42,6 +58,13 @@ const int registered = [] {
           ->Repetitions(5)
           ->ReportAggregatesOnly(true)
           ->Unit(benchmark::kMillisecond);
+  for (const auto& p : problems)
+    benchmark::RegisterBenchmark(("BM_Plan/" + p.stem().string() + "/ompl_RRTConnect").c_str(),
+                                 [p](benchmark::State& st) { plan_problem_ompl(st, p.string(), "RRTConnect"); })
+        ->Iterations(1)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true)
+        ->Unit(benchmark::kMillisecond);
   return 0;
 }();
 

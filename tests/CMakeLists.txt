@@ -26,3 +26,4 @@ anthroplan_test(test_planner SOURCES planner/test_planner.cpp LIBS anthroplan_io
 anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)
 anthroplan_test(test_smoothing SOURCES smoothing/test_smoothing.cpp LIBS anthroplan_smoothing)
+anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anthroplan_baselines)

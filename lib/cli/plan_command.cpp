@@ -7,6 +7,7 @@
 
 #include "cli/problem_options.h"
 #include "core/error.h"
+#include "baselines/ompl_planner.h"
 #include "io/result_record.h"
 #include "smoothing/smooth_plan.h"
 #include "planner/planner.h"
@@ -21,6 +22,8 @@ const char* kHelp =
     "Plans with the Cspace-group planner and writes the result record (FORMATS.md).\n"
     "Options:\n"
     "  -o, --output FILE          result record (JSON); required\n"
+    "  --planner P                cgroups (default: the Cspace-group planner) or ompl:NAME, NAME one of\n"
+    "                             RRTConnect, PRM, LazyPRM, KPIECE1, BiTRRT, RRTstar (same checker, certificate)\n"
     "  --joints-per-group N       1, 2 or 3 (default 2)\n"
     "  --resolution N             cells per axis of every group grid (default 32)\n"
     "  --clearance N              the clearance variable, in cells (default 2; relaxed when needed)\n"
@@ -78,6 +81,7 @@ int plan_command(const std::vector<std::string>& args) {
     ProblemOptions po;
     PlannerSettings settings;
     SmoothingSettings smoothing;
+    std::string planner = "cgroups";
     std::string output;
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -129,7 +133,16 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--threads") settings.search.threads = to_int(a, value());
       else if (a == "--time-limit") settings.time_limit_s = to_double(a, value());
       else if (a == "--seed") settings.seed = static_cast<uint64_t>(to_int(a, value()));
-      else if (a == "--smooth") smoothing.method = parse_smoothing_method(value());
+      else if (a == "--planner") {
+        planner = value();
+        bool known = planner == "cgroups";
+        for (const auto& name : ompl_planner_names()) known = known || planner == "ompl:" + name;
+        if (!known) {
+          std::string names = "cgroups";
+          for (const auto& name : ompl_planner_names()) names += ", ompl:" + name;
+          throw std::invalid_argument("--planner: unknown planner '" + planner + "' (expected " + names + ")");
+        }
+      } else if (a == "--smooth") smoothing.method = parse_smoothing_method(value());
       else if (a == "--smoothing-algorithm") {
         const std::string v = value();
         if (v != "gradient" && v != "derivative_free")
@@ -147,7 +160,19 @@ int plan_command(const std::vector<std::string>& args) {
     for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
     if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
     const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
-    PlanResult result = plan(problem, settings, world);
+    PlanResult result;
+    if (planner == "cgroups") {
+      result = plan(problem, settings, world);
+    } else {
+      OmplSettings ompl;
+      ompl.planner = planner.substr(5);
+      ompl.time_limit_s = settings.time_limit_s;
+      ompl.seed = settings.seed;
+      ompl.certify_step = settings.certify_step;
+      ompl.point_step = settings.playback_step;
+      if (settings.progress) settings.progress("planning with OMPL " + ompl.planner);
+      result = plan_with_ompl(problem, ompl, world);
+    }
     smoothing.seed = settings.seed;
     smoothing.max_point_step = settings.playback_step;
     if (settings.progress && result.status == "solved" && smoothing.method != SmoothingSettings::Method::none)

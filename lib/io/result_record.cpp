@@ -107,7 +107,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.begin_object();
   j.key("format").value("anthroplan-result/1");
   j.key("problem").value(problem_label);
-  j.key("planner").value("cgroups");
+  j.key("planner").value(r.planner);
   j.key("settings").begin_object();
   j.key("joints_per_group").value(settings.grouping.joints_per_group);
   j.key("resolution").value(settings.resolution);

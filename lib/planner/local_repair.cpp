@@ -106,7 +106,7 @@ bool repair_segment(const PathCertifier& certifier, std::vector<Eigen::VectorXd>
     return !certifier.world().in_collision(state, certifier.query());
   };
   const Figure& figure = certifier.world().figure();
-  for (int w : {2, 6, 16, 40}) {
+  for (int w : settings.windows) {
     int i0 = std::max(0, failed_segment - w + 1), i1 = std::min(n - 1, failed_segment + w);
     while (i0 > 0 && !free_point(i0)) --i0;
     while (i1 < n - 1 && !free_point(i1)) ++i1;

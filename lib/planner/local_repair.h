@@ -16,6 +16,8 @@ struct RepairSettings {
   double box_margin = 0.35;      ///< the sampling box: the window's joint range grown by this (same units)
   int shortcut_tries = 60;
   double max_point_step = 0.05;  ///< the detour is resampled so that no joint moves more between points
+  /// Windows tried in turn: this many points on each side of the failed segment (grown to free points).
+  std::vector<int> windows = {2, 6, 16, 40};
 };
 
 /// Replaces trajectory[i0..i1] (i0 <= failed_segment < i1) by a certified detour between two collision-free

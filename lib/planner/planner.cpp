@@ -102,6 +102,7 @@ class Planner {
       r.status = "no_path";
       r.failure_reason = "trajectory failed certification at step " + std::to_string(settings_.certify_step) + " (" +
                          certification_failure_ + ")";
+      if (settings_.repair && attempt >= 1) break;  // the repair had its chance twice: re-planning finer seldom helps
       if (attempt == 0) search.clearance_cells += 2;
       else resolution_ = resolution_ * 3 / 2;
       if (settings_.progress)
@@ -452,11 +453,18 @@ class Planner {
     Rng rng(settings_.seed);
     RepairSettings repair;
     repair.max_point_step = settings_.playback_step;
+    RepairSettings last_resort = repair;
+    last_resort.windows = {static_cast<int>(r.trajectory.size())};
+    last_resort.box_margin = 1e9;  // clamped to the joint limits
+    last_resort.iterations = 5000;
     TrajectoryCertificate c = certify_trajectory(certifier, r.trajectory);
     for (int attempt = 0; settings_.repair && !c.certified && attempt < 8; ++attempt) {
       const std::string failure = "segment " + std::to_string(c.failed_segment) + " of " +
                                   std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
-      if (!repair_segment(certifier, r.trajectory, c.failed_segment, active, repair, rng)) break;
+      // Local windows first; then, as a last resort, the whole trajectory in the whole joint range.
+      if (!repair_segment(certifier, r.trajectory, c.failed_segment, active, repair, rng) &&
+          !repair_segment(certifier, r.trajectory, c.failed_segment, active, last_resort, rng))
+        break;
       ++r.repairs;
       if (settings_.progress) settings_.progress("certificate failed at " + failure + "; repaired locally");
       c = certify_trajectory(certifier, r.trajectory);

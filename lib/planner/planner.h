@@ -51,6 +51,7 @@ struct GroupOutcome {
 };
 
 struct PlanResult {
+  std::string planner = "cgroups";  ///< "cgroups" (this planner) or "ompl:NAME" (baselines/ompl_planner.h)
   std::string status = "no_path";  ///< solved, no_path, start_in_collision, goal_in_collision, timeout
   int failure_group = -1;
   std::string failure_reason;

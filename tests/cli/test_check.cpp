@@ -110,6 +110,24 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml", test::kData).exit_code, 2);
 }
 
+TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {
+  test::TempDir dir;
+  std::string records[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = dir.path() + "/ompl" + std::to_string(k) + ".json";
+    const CommandRun run = run_anthroplan("plan " + test::kData + "/problems/human_simple.yaml -o " + out +
+                                              " --planner ompl:RRTConnect --seed 7 --smooth none --quiet", test::kData);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    std::ifstream in(out);
+    records[k].assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(records[k].find("\"planner\":\"ompl:RRTConnect\""), std::string::npos);
+  }
+  const auto points = [](const std::string& r) { return r.substr(r.find("\"joint_trajectory\"")); };
+  EXPECT_EQ(points(records[0]), points(records[1]));
+  EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/human_simple.yaml -o " + dir.path() + "/x.json --planner ompl:Magic",
+                           test::kData).exit_code, 2);
+}
+
 TEST(CheckCommand, BadCommandLinesExitTwo) {
   EXPECT_EQ(run_anthroplan("", test::kTestData).exit_code, 2);
   EXPECT_EQ(run_anthroplan("frobnicate", test::kTestData).exit_code, 2);

@@ -1,0 +1,33 @@
+#pragma once
+/// The planners people use instead, on the same footing: OMPL's geometric planners on the figure's joint
+/// space (base joints included, continuous joints without wrap-around, as the result record interpolates),
+/// with the same CollisionWorld as state validity checker (OMPL's discrete motion check, set up as MoveIt
+/// does), the same certificate on the path it returns (path_certificate.h), and the same metrics. No OMPL type
+/// appears here.
+#include <string>
+#include <vector>
+
+#include "planner/planner.h"
+
+namespace anthroplan {
+
+/// The OMPL planners anthroplan runs, by the names `--planner ompl:NAME` takes.
+const std::vector<std::string>& ompl_planner_names();
+
+struct OmplSettings {
+  std::string planner = "RRTConnect";  ///< one of ompl_planner_names()
+  double time_limit_s = 10.0;          ///< anytime planners (RRTstar) use all of it; others stop at a solution
+  uint64_t seed = 1;                   ///< OMPL's global seed: set once per process (the first plan sets it)
+  double certify_step = 0.01;          ///< the certificate's discrete fallback step (rad, or m)
+  /// OMPL's discrete motion check during the search, as a fraction of the space's extent (MoveIt's default
+  /// longest_valid_segment_fraction).
+  double motion_check_fraction = 0.005;
+  double point_step = 0.05;            ///< the path is resampled so that no joint moves more between points
+};
+
+/// Plans `problem` in `world` with an OMPL planner. The result is a PlanResult like the Cspace-group
+/// planner's (status, certified trajectory, metrics, times), with planner "ompl:NAME".
+/// @throws std::invalid_argument for an unknown planner name.
+PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, const CollisionWorld& world);
+
+}  // namespace anthroplan

@@ -1,0 +1,50 @@
+// OMPL's planners on our figures, collision world, certificate and metrics.
+#include <gtest/gtest.h>
+
+#include "baselines/ompl_planner.h"
+#include "scene/problem.h"
+#include "test_support.h"
+
+namespace anthroplan {
+namespace {
+
+TEST(OmplPlanner, EveryNamedPlannerRunsAndReportsACertifiedSuccessOrANamedFailure) {
+  const Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  int solved = 0;
+  for (const std::string& name : ompl_planner_names()) {
+    SCOPED_TRACE(name);
+    OmplSettings s;
+    s.planner = name;
+    s.time_limit_s = 2.0;
+    const PlanResult r = plan_with_ompl(p, s, world);
+    EXPECT_EQ(r.planner, "ompl:" + name);
+    if (r.status == "solved") {
+      ++solved;
+      EXPECT_TRUE(r.certified);
+      ASSERT_GE(r.trajectory.size(), 2u);
+      EXPECT_LE((r.trajectory.front() - p.start).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LE((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-12);
+      for (size_t i = 1; i < r.trajectory.size(); ++i)
+        EXPECT_LE((r.trajectory[i] - r.trajectory[i - 1]).cwiseAbs().maxCoeff(), s.point_step + 1e-12);
+      EXPECT_GT(r.metrics.length_rad, 0.0);
+    } else {
+      EXPECT_FALSE(r.failure_reason.empty());
+    }
+  }
+  EXPECT_GE(solved, 3);  // the simple problem is within reach of most of them in 2 s
+}
+
+TEST(OmplPlanner, UnknownPlannerAndInvalidStartAreReported) {
+  Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  OmplSettings s;
+  s.planner = "RRTsharpest";
+  EXPECT_THROW(plan_with_ompl(p, s, world), std::invalid_argument);
+  s.planner = "RRTConnect";
+  p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
+  EXPECT_EQ(plan_with_ompl(p, s, world).status, "start_in_collision");
+}
+
+}  // namespace
+}  // namespace anthroplan
