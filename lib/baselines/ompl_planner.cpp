@@ -124,11 +124,7 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
     pts.front() = problem.start;
     pts.back() = problem.goal;
     // Resampled on the same straight segments, so that no joint moves more than point_step between points.
-    r.trajectory.push_back(pts.front());
-    for (size_t i = 1; i < pts.size(); ++i) {
-      const int pieces = std::max(1, static_cast<int>(std::ceil((pts[i] - pts[i - 1]).cwiseAbs().maxCoeff() / settings.point_step)));
-      for (int k = 1; k <= pieces; ++k) r.trajectory.push_back(pts[i - 1] + (pts[i] - pts[i - 1]) * (double(k) / pieces));
-    }
+    r.trajectory = resample_path(pts, settings.point_step);
     const auto tc = Clock::now();
     const TrajectoryCertificate c = certify_trajectory(certifier, r.trajectory);
     r.time_certify_s = std::chrono::duration<double>(Clock::now() - tc).count();

@@ -1,6 +1,7 @@
 #include "collision/path_certificate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace anthroplan {
@@ -80,6 +81,34 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
     if (points.size() == 1) break;
   }
   return out;
+}
+
+std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean) {
+  if (path.empty()) return {};
+  std::vector<Eigen::VectorXd> out{path.front()};
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Eigen::VectorXd d = path[i] - path[i - 1];
+    const double len = euclidean ? d.norm() : d.cwiseAbs().maxCoeff();
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / step - 1e-12)));
+    for (int k = 1; k <= pieces; ++k) out.push_back(path[i - 1] + d * (static_cast<double>(k) / pieces));
+    out.back() = path[i];
+  }
+  return out;
+}
+
+int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng) {
+  int taken = 0;
+  for (int t = 0; t < tries && path.size() > 2; ++t) {
+    const int n = static_cast<int>(path.size());
+    int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
+    if (i > j) std::swap(i, j);
+    if (j - i < 2) continue;
+    if (certifier.segment(path[i], path[j]).free) {
+      path.erase(path.begin() + i + 1, path.begin() + j);
+      ++taken;
+    }
+  }
+  return taken;
 }
 
 }  // namespace anthroplan

@@ -10,6 +10,7 @@
 
 #include "collision/collision_world.h"
 #include "collision/motion_bound.h"
+#include "core/rng.h"
 
 namespace anthroplan {
 
@@ -53,5 +54,13 @@ struct TrajectoryCertificate {
 /// Certifies consecutive points of a trajectory joined by straight joint-space segments, stopping at the
 /// first collision.
 TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points);
+
+/// The same straight segments split into equal pieces no longer than `step`: in every joint (max norm), or
+/// with `euclidean`, in the joint-space norm. The motion is unchanged, so a certified path stays certified.
+std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean = false);
+
+/// Random shortcuts (pairs of points drawn from `rng`, `tries` times) replacing the points between them by a
+/// straight segment wherever the certifier proves it free. Returns the number taken. Ends are kept.
+int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng);
 
 }  // namespace anthroplan

@@ -85,16 +85,6 @@ std::vector<Eigen::VectorXd> rrt_connect(const PathCertifier& c, const Eigen::Ve
   return {};
 }
 
-void shortcut(const PathCertifier& c, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng) {
-  for (int t = 0; t < tries && path.size() > 2; ++t) {
-    const int n = static_cast<int>(path.size());
-    int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
-    if (i > j) std::swap(i, j);
-    if (j - i < 2) continue;
-    if (c.segment(path[i], path[j]).free) path.erase(path.begin() + i + 1, path.begin() + j);
-  }
-}
-
 }  // namespace
 
 bool repair_segment(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& trajectory, int failed_segment,
@@ -126,14 +116,9 @@ bool repair_segment(const PathCertifier& certifier, std::vector<Eigen::VectorXd>
       if (i0 == 0 && i1 == n - 1) return false;
       continue;
     }
-    shortcut(certifier, detour, settings.shortcut_tries, rng);
-    // Resample so that no joint moves more than max_point_step between points (straight pieces: still certified).
-    std::vector<Eigen::VectorXd> dense{detour.front()};
-    for (size_t k = 1; k < detour.size(); ++k) {
-      const double step = (detour[k] - detour[k - 1]).cwiseAbs().maxCoeff();
-      const int pieces = std::max(1, static_cast<int>(std::ceil(step / settings.max_point_step)));
-      for (int p = 1; p <= pieces; ++p) dense.push_back(detour[k - 1] + (detour[k] - detour[k - 1]) * (double(p) / pieces));
-    }
+    shortcut_path(certifier, detour, settings.shortcut_tries, rng);
+    // Resampled so that no joint moves more than max_point_step between points (the same, certified, motion).
+    const std::vector<Eigen::VectorXd> dense = resample_path(detour, settings.max_point_step);
     std::vector<Eigen::VectorXd> out(trajectory.begin(), trajectory.begin() + i0);
     out.insert(out.end(), dense.begin(), dense.end());
     out.insert(out.end(), trajectory.begin() + i1 + 1, trajectory.end());

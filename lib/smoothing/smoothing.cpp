@@ -16,35 +16,6 @@ namespace {
 
 using Path = std::vector<Eigen::VectorXd>;
 
-/// Splits every segment into equal pieces no longer than `step` (Euclidean norm, or max norm with
-/// `max_norm`): the same motion, more points.
-Path densify(const Path& p, double step, bool max_norm) {
-  Path out{p.front()};
-  for (size_t i = 1; i < p.size(); ++i) {
-    const Eigen::VectorXd d = p[i] - p[i - 1];
-    const double len = max_norm ? d.cwiseAbs().maxCoeff() : d.norm();
-    const int pieces = std::max(1, static_cast<int>(std::ceil(len / step - 1e-12)));
-    for (int k = 1; k <= pieces; ++k) out.push_back(p[i - 1] + d * (static_cast<double>(k) / pieces));
-  }
-  out.back() = p.back();
-  return out;
-}
-
-int shortcut(const PathCertifier& c, Path& path, int tries, Rng& rng) {
-  int taken = 0;
-  for (int t = 0; t < tries && path.size() > 2; ++t) {
-    const int n = static_cast<int>(path.size());
-    int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
-    if (i > j) std::swap(i, j);
-    if (j - i < 2) continue;
-    if (c.segment(path[i], path[j]).free) {
-      path.erase(path.begin() + i + 1, path.begin() + j);
-      ++taken;
-    }
-  }
-  return taken;
-}
-
 double objective_callback(unsigned n, const double* x, double* grad, void* data) {
   return static_cast<WaypointProblem*>(data)->objective(x, grad);
 }
@@ -88,7 +59,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   SmoothingResult out;
   out.trajectory = trajectory;
   auto finish = [&](Path p) {
-    out.trajectory = densify(p, s.max_point_step, true);
+    out.trajectory = resample_path(p, s.max_point_step);
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
@@ -98,7 +69,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   Rng rng(s.seed);
   Path path = trajectory;
-  out.shortcuts = shortcut(certifier, path, s.shortcut_tries, rng);
+  out.shortcuts = shortcut_path(certifier, path, s.shortcut_tries, rng);
   if (s.method == SmoothingSettings::Method::shortcut) return finish(path);
 
   // Waypoints: the shortcut path with its segments split to about `waypoints` pieces in all.
@@ -107,7 +78,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   if (!(total > 0)) return finish(path);
   WaypointProblem wp;
   wp.certifier = &certifier;
-  wp.P = densify(path, total / std::max(2, s.waypoints), false);
+  wp.P = resample_path(path, total / std::max(2, s.waypoints), true);
   const Figure& figure = certifier.world().figure();
   for (int d = 0; d < figure.dof_count(); ++d) {
     double lo = wp.P.front()[d], hi = lo;
@@ -133,7 +104,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   wp.cutoff = s.safety_distance_m + 0.05;
   wp.required.assign(moving_links.size(), s.safety_distance_m);
   std::vector<double> value;
-  for (const auto& q : densify(trajectory, s.max_point_step, true)) {
+  for (const auto& q : resample_path(trajectory, s.max_point_step)) {
     wp.clearances(q, value, nullptr);
     for (size_t l = 0; l < value.size(); ++l) wp.required[l] = std::min(wp.required[l], value[l]);
   }
