@@ -68,7 +68,7 @@ target_link_libraries(anthroplan_smoothing PUBLIC anthroplan_planner PRIVATE NLo
 add_library(anthroplan_baselines lib/baselines/ompl_planner.cpp)
 target_include_directories(anthroplan_baselines SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 # libompl alone: the Boost libraries its config also lists are its own dependencies, not ours.
-target_link_libraries(anthroplan_baselines PUBLIC anthroplan_planner PRIVATE $CACHE{OMPL_LIBRARIES})
+target_link_libraries(anthroplan_baselines PUBLIC anthroplan_smoothing PRIVATE $CACHE{OMPL_LIBRARIES})
 
 # io: result records.
 add_library(anthroplan_io lib/io/result_record.cpp)

@@ -5,6 +5,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -51,6 +52,27 @@ class Validity : public ob::StateValidityChecker {
   const CollisionWorld& world_;
 };
 
+/// The figure's joint space with the collision world as validity checker and OMPL's own discrete motion
+/// check, as MoveIt sets it up (a fraction of the space's extent); paths it accepts are certified afterwards.
+ob::SpaceInformationPtr space_information(const CollisionWorld& world, double motion_check_fraction) {
+  const Figure& f = world.figure();
+  const int n = f.dof_count();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (int d = 0; d < n; ++d) {
+    bounds.setLow(d, f.lower(d));
+    // OMPL needs a non-empty range; a DOF fixed by its limits keeps that value.
+    bounds.setHigh(d, f.upper(d) > f.lower(d) ? f.upper(d) : f.lower(d) + 1e-9);
+  }
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  si->setStateValidityChecker(std::make_shared<Validity>(si, world));
+  si->setStateValidityCheckingResolution(motion_check_fraction);
+  si->setup();
+  return si;
+}
+
 ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
   if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
   if (name == "PRM") return std::make_shared<og::PRM>(si);
@@ -79,7 +101,6 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
   static std::once_flag seeded;
   std::call_once(seeded, [&] {
     ompl::RNG::setSeed(settings.seed);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   });
   FigureState state;
   forward_kinematics(f, problem.start, state);
@@ -90,21 +111,9 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
     r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   }
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-  ob::RealVectorBounds bounds(n);
-  for (int d = 0; d < n; ++d) {
-    bounds.setLow(d, f.lower(d));
-    // OMPL needs a non-empty range; a DOF fixed by its limits keeps that value.
-    bounds.setHigh(d, f.upper(d) > f.lower(d) ? f.upper(d) : f.lower(d) + 1e-9);
-  }
-  space->setBounds(bounds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const ob::SpaceInformationPtr si = space_information(world, settings.motion_check_fraction);
+  const auto space = si->getStateSpace();
   const PathCertifier certifier(world, world.full_query(), settings.certify_step);
-  si->setStateValidityChecker(std::make_shared<Validity>(si, world));
-  // OMPL's own discrete motion check, as MoveIt sets it up; the path it returns is then certified like ours
-  // (a path that fails is not a success).
-  si->setStateValidityCheckingResolution(settings.motion_check_fraction);
-  si->setup();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(space), goal(space);
   for (int d = 0; d < n; ++d) {
@@ -142,6 +151,34 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
   r.collision_checks = world.checks();
   r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
+}
+
+SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
+                                   double point_step) {
+  const auto t0 = Clock::now();
+  const int n = certifier.world().figure().dof_count();
+  // Motion checks at the certificate's step (a fraction of the extent), so that its shortcuts can pass it.
+  double extent = 0;
+  for (int d = 0; d < n; ++d)
+    extent += std::pow(certifier.world().figure().upper(d) - certifier.world().figure().lower(d), 2);
+  const ob::SpaceInformationPtr si =
+      space_information(certifier.world(), certifier.discrete_step() / std::max(1e-9, std::sqrt(extent)));
+  og::PathGeometric path(si);
+  ob::ScopedState<> s(si->getStateSpace());
+  for (const Eigen::VectorXd& q : trajectory) {
+    for (int d = 0; d < n; ++d) s[d] = q[d];
+    path.append(s.get());
+  }
+  og::PathSimplifier simplifier(si);
+  simplifier.simplifyMax(path);
+  std::vector<Eigen::VectorXd> pts;
+  for (size_t i = 0; i < path.getStateCount(); ++i) pts.push_back(to_vector(path.getState(i), n));
+  pts.front() = trajectory.front();
+  pts.back() = trajectory.back();
+  SmoothingResult out;
+  out.trajectory = resample_path(pts, point_step);
+  out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace anthroplan

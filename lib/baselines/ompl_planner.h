@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/planner.h"
+#include "smoothing/smoothing.h"
 
 namespace anthroplan {
 
@@ -29,5 +30,11 @@ struct OmplSettings {
 /// planner's (status, certified trajectory, metrics, times), with planner "ompl:NAME".
 /// @throws std::invalid_argument for an unknown planner name.
 PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, const CollisionWorld& world);
+
+/// OMPL's PathSimplifier (simplifyMax: shortcuts, B-spline smoothing, vertex collapsing) on a certified
+/// trajectory, as the baseline for anthroplan's smoothing; the output is resampled at `point_step`. For
+/// apply_smoother (smoothing/smooth_plan.h).
+SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
+                                   double point_step);
 
 }  // namespace anthroplan

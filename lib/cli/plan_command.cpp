@@ -36,7 +36,8 @@ const char* kHelp =
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
-    "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints\n"
+    "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints;\n"
+    "                             ompl: OMPL's PathSimplifier (the baseline)\n"
     "  --smoothing-algorithm A    gradient (default: MMA, analytic gradients) or derivative_free (COBYLA)\n"
     "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.02)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
@@ -82,6 +83,7 @@ int plan_command(const std::vector<std::string>& args) {
     PlannerSettings settings;
     SmoothingSettings smoothing;
     std::string planner = "cgroups";
+    bool ompl_simplifier = false;  // --smooth ompl: OMPL's PathSimplifier, the baseline for ours
     std::string output;
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -142,7 +144,11 @@ int plan_command(const std::vector<std::string>& args) {
           for (const auto& name : ompl_planner_names()) names += ", ompl:" + name;
           throw std::invalid_argument("--planner: unknown planner '" + planner + "' (expected " + names + ")");
         }
-      } else if (a == "--smooth") smoothing.method = parse_smoothing_method(value());
+      } else if (a == "--smooth") {
+        const std::string v = value();
+        ompl_simplifier = v == "ompl";
+        if (!ompl_simplifier) smoothing.method = parse_smoothing_method(v);
+      }
       else if (a == "--smoothing-algorithm") {
         const std::string v = value();
         if (v != "gradient" && v != "derivative_free")
@@ -177,7 +183,14 @@ int plan_command(const std::vector<std::string>& args) {
     smoothing.max_point_step = settings.playback_step;
     if (settings.progress && result.status == "solved" && smoothing.method != SmoothingSettings::Method::none)
       settings.progress(std::string("smoothing (") + smoothing_method_name(smoothing.method) + ")");
-    smooth_plan(world, settings.certify_step, smoothing, result);
+    if (ompl_simplifier)
+      apply_smoother(world, settings.certify_step, "ompl:PathSimplifier",
+                     [&](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) {
+                       return simplify_with_ompl(c, t, settings.playback_step);
+                     },
+                     result);
+    else
+      smooth_plan(world, settings.certify_step, smoothing, result);
     write_file_atomically(output, result_record_json(problem, po.label(), settings, result, smoothing));
     if (!quiet)
       std::cout << problem.name << ": " << result.status << (result.certified ? " (certified)" : "") << " in "

@@ -34,6 +34,7 @@ class PathCertifier {
 
   const CollisionWorld& world() const { return world_; }
   const CollisionQuery& query() const { return query_; }
+  double discrete_step() const { return discrete_step_; }
 
  private:
   const CollisionWorld& world_;

@@ -125,7 +125,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("playback_step").value(settings.playback_step);
   j.key("certify_step").value(settings.certify_step);
   j.key("time_limit_s").value(settings.time_limit_s);
-  j.key("smooth").value(smoothing_method_name(smoothing.method));
+  j.key("smooth").value(r.smoothing == "ompl:PathSimplifier" ? "ompl" : smoothing_method_name(smoothing.method));
   j.key("smoothing_algorithm").value(smoothing.algorithm == SmoothingSettings::Algorithm::gradient ? "gradient" : "derivative_free");
   j.key("safety_distance_m").value(smoothing.safety_distance_m);
   j.end_object();

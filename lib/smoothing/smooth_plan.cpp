@@ -4,11 +4,12 @@
 
 namespace anthroplan {
 
-void smooth_plan(const CollisionWorld& world, double certify_step, const SmoothingSettings& settings, PlanResult& r) {
-  r.smoothing = smoothing_method_name(settings.method);
-  if (settings.method == SmoothingSettings::Method::none || r.status != "solved" || !r.certified) return;
+void apply_smoother(const CollisionWorld& world, double certify_step, const std::string& name, const Smoother& smoother,
+                    PlanResult& r) {
+  r.smoothing = name;
+  if (r.status != "solved" || !r.certified) return;
   const PathCertifier certifier(world, world.full_query(), certify_step);
-  const SmoothingResult s = smooth_trajectory(certifier, r.trajectory, settings);
+  const SmoothingResult s = smoother(certifier, r.trajectory);
   r.time_smoothing_s = s.time_s;
   r.smoothing_shortcuts = s.shortcuts;
   r.smoothing_evaluations = s.evaluations;
@@ -16,7 +17,7 @@ void smooth_plan(const CollisionWorld& world, double certify_step, const Smoothi
   const auto tc = std::chrono::steady_clock::now();
   const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
   r.time_certify_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
-  if (!c.certified) {  // a smoother bug; keep the planner's certified trajectory
+  if (!c.certified) {  // keep the planner's certified trajectory
     r.smoothing += " (rejected: " + c.contact + ")";
     return;
   }
@@ -26,6 +27,16 @@ void smooth_plan(const CollisionWorld& world, double certify_step, const Smoothi
   r.certified_max_step = c.max_discrete_step;
   r.metrics = measure_path(world, r.trajectory);
   r.time_total_s += s.time_s;
+}
+
+void smooth_plan(const CollisionWorld& world, double certify_step, const SmoothingSettings& settings, PlanResult& r) {
+  if (settings.method == SmoothingSettings::Method::none) {
+    r.smoothing = "none";
+    return;
+  }
+  apply_smoother(world, certify_step, smoothing_method_name(settings.method),
+                 [&](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) { return smooth_trajectory(c, t, settings); },
+                 r);
 }
 
 }  // namespace anthroplan

@@ -3,6 +3,7 @@
 
 #include "baselines/ompl_planner.h"
 #include "scene/problem.h"
+#include "smoothing/smooth_plan.h"
 #include "test_support.h"
 
 namespace anthroplan {
@@ -44,6 +45,29 @@ TEST(OmplPlanner, UnknownPlannerAndInvalidStartAreReported) {
   s.planner = "RRTConnect";
   p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
   EXPECT_EQ(plan_with_ompl(p, s, world).status, "start_in_collision");
+}
+
+TEST(OmplPathSimplifier, EitherACertifiedSimplerPathOrTheRejectionIsRecorded) {
+  for (const char* name : {"human_simple", "bomb_robot_clutter", "box_reach"}) {
+    SCOPED_TRACE(name);
+    const Problem p = load_problem(test::kData + "/problems/" + std::string(name) + ".yaml");
+    const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+    PlanResult r = plan(p, PlannerSettings{}, world);
+    ASSERT_EQ(r.status, "solved");
+    const std::vector<Eigen::VectorXd> raw = r.trajectory;
+    apply_smoother(world, 0.01, "ompl:PathSimplifier",
+                   [](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) { return simplify_with_ompl(c, t, 0.05); },
+                   r);
+    ASSERT_EQ(r.smoothing.rfind("ompl:PathSimplifier", 0), 0u);
+    const PathCertifier certifier(world, world.full_query(), 0.01);
+    EXPECT_TRUE(certify_trajectory(certifier, r.trajectory).certified);
+    if (r.smoothing == "ompl:PathSimplifier") {
+      EXPECT_LE(r.metrics.length_rad, r.raw_metrics.length_rad + 1e-9);
+      EXPECT_LE((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-12);
+    } else {
+      EXPECT_EQ(r.trajectory, raw);  // rejected: the planner's trajectory stays
+    }
+  }
 }
 
 }  // namespace
