@@ -65,6 +65,7 @@ std::vector<Eigen::VectorXd> rrt_connect(const PathCertifier& c, const Eigen::Ve
   Tree* other = &tb;
   Eigen::VectorXd sample = a;
   for (int it = 0; it < s.iterations; ++it) {
+    if (it % 64 == 0 && std::chrono::steady_clock::now() > s.deadline) return {};
     for (Eigen::Index d = 0; d < sample.size(); ++d)
       sample[d] = active[d] ? rng.uniform(lo[d], hi[d]) : a[d];
     bool reached = false;

@@ -3,6 +3,7 @@
 /// replaced by a certified detour found by a bidirectional RRT (RRT-Connect) in a box of joint space around
 /// that stretch of the trajectory, then shortened by shortcuts. Deterministic for a given seed.
 #include <Eigen/Core>
+#include <chrono>
 #include <vector>
 
 #include "collision/path_certificate.h"
@@ -18,6 +19,8 @@ struct RepairSettings {
   double max_point_step = 0.05;  ///< the detour is resampled so that no joint moves more between points
   /// Windows tried in turn: this many points on each side of the failed segment (grown to free points).
   std::vector<int> windows = {2, 6, 16, 40};
+  /// The repair gives up (returns false) once this time has passed.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// Replaces trajectory[i0..i1] (i0 <= failed_segment < i1) by a certified detour between two collision-free

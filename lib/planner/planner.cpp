@@ -75,7 +75,7 @@ class Planner {
         groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {}
 
   PlanResult run() {
-    const auto t0 = Clock::now();
+    const auto t0 = t0_ = Clock::now();
     PlanResult r;
     FigureState state;
     forward_kinematics(figure_, problem_.start, state);
@@ -93,9 +93,17 @@ class Planner {
     GroupSearchSettings search = settings_.search;
     resolution_ = settings_.resolution;
     for (int attempt = 0; attempt < 4; ++attempt) {
-      r = PlanResult{};
+      // Work of earlier attempts still counts in the times and counts reported.
+      PlanResult next;
+      next.time_cspace_s = r.time_cspace_s;
+      next.time_search_s = r.time_search_s;
+      next.time_certify_s = r.time_certify_s;
+      next.cells = r.cells;
+      const std::string earlier = r.failure_reason;
+      r = std::move(next);
       assumed_failures_.clear();
       plan_groups(search, r, t0);
+      if (r.status == "timeout" && attempt > 0) r.failure_reason += " while re-planning after: " + earlier;
       if (r.status != "solved") break;
       certify(r);
       if (r.certified) break;
@@ -453,6 +461,7 @@ class Planner {
     Rng rng(settings_.seed);
     RepairSettings repair;
     repair.max_point_step = settings_.playback_step;
+    repair.deadline = t0_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.time_limit_s));
     RepairSettings last_resort = repair;
     last_resort.windows = {static_cast<int>(r.trajectory.size())};
     last_resort.box_margin = 1e9;  // clamped to the joint limits
@@ -486,6 +495,7 @@ class Planner {
   std::vector<GroupSpec> groups_;
   std::vector<ParameterizedPath> paths_;
   std::string certification_failure_;
+  Clock::time_point t0_;  ///< when run() started (the time limit counts from here)
   std::vector<std::string> assumed_failures_;  ///< groups that took their straight-line motion, and why
   int resolution_ = 0;  ///< cells per axis of the current attempt
 };
