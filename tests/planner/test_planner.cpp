@@ -223,6 +223,65 @@ TEST(Planner, ThePapersThirteenGroupSchemeFromAGroupsFile) {
   EXPECT_EQ(r.groups[12].spec.dofs, std::vector<int>{p.figure->find_dof("head_tilt")});
 }
 
+/// A mobile base (a 0.3 m box) carrying a disc of radius 0.35 m on a vertical arm joint, to cross from x = -2 to
+/// x = 2 past a block with two corridors: the straight north one (0.4 m wide: the base fits, the disc does
+/// not) and a detour through the south one (1.6 m wide).
+Problem two_corridor_problem(const TempDir& dir) {
+  Problem p;
+  p.name = "two_corridors";
+  p.figure_source.urdf_path = dir.file("carrier.urdf", R"(<robot name="carrier">
+  <link name="base_link"><collision><origin xyz="0 0 0.1"/><geometry><box size="0.3 0.3 0.2"/></geometry></collision></link>
+  <link name="disc"><collision><origin xyz="0 0 0.35"/><geometry><cylinder radius="0.35" length="0.05"/></geometry></collision></link>
+  <joint name="arm" type="revolute"><parent link="base_link"/><child link="disc"/><axis xyz="0 0 1"/>
+    <limit lower="-1.5" upper="1.5" effort="1" velocity="1"/></joint>
+</robot>
+)");
+  p.figure_source.base.type = BaseSpec::Type::planar;
+  p.figure_source.base.x_lo = -2.5;
+  p.figure_source.base.x_hi = 2.5;
+  p.figure_source.base.y_lo = -2.3;
+  p.figure_source.base.y_hi = 1.1;
+  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
+  auto wall = [&](const char* id, Vec3 centre, Vec3 size) {
+    Obstacle o;
+    o.id = id;
+    o.shapes.push_back({Shape::box(size), pose_from_xyz_rpy(centre, Vec3::Zero())});
+    p.scene.environment.obstacles.push_back(o);
+  };
+  wall("block", {0, 0, 0.5}, {2, 0.8, 1});
+  wall("north_wall", {0, 0.9, 0.5}, {2, 0.2, 1});
+  wall("south_wall", {0, -2.1, 0.5}, {2, 0.2, 1});
+  p.start = p.figure->neutral_configuration();
+  p.start[p.figure->find_dof("base_x")] = -2.0;
+  p.start[p.figure->find_dof("base_y")] = 0.6;
+  p.goal = p.start;
+  p.goal[p.figure->find_dof("base_x")] = 2.0;
+  p.goal[p.figure->find_dof("arm")] = 0.5;
+  return p;
+}
+
+TEST(Planner, AConstructedProblemThatNeedsBacktracking) {
+  TempDir dir;
+  const Problem p = two_corridor_problem(dir);
+  PlannerSettings s;
+  s.lookahead = false;  // the paper's groups: the base does not see the disc
+  s.repair = false;     // no straight-motion fallback: only backtracking can solve it
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.clearance_cells = 0;  // the shortest path for the base: the north corridor
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_GT(r.backtracks, 0);
+  double least_y = 1e9;
+  for (const auto& q : r.trajectory) least_y = std::min(least_y, q[p.figure->find_dof("base_y")]);
+  EXPECT_LT(least_y, -0.4);  // through the south corridor
+  s.backtrack_budget = 0;
+  const PlanResult without = plan(p, s);
+  EXPECT_EQ(without.status, "no_path");
+  EXPECT_EQ(without.failure_group, 1);  // the disc's group: the base went north
+  EXPECT_NE(without.failure_reason.find("backtracking budget spent"), std::string::npos);
+}
+
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
   Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
   p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
