@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: setup build demo test bench clean
+.PHONY: setup build demo test bench experiments clean
+PROFILE ?= quick
 
 setup:
 	@bash scripts/setup.sh
@@ -14,7 +15,7 @@ $(BUILD)/CMakeCache.txt: | setup
 build: setup $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
 
-# The main job: until the planner lands, checks every shipped problem and the MotionBenchMaker sets.
+# The main job: checks every shipped problem and the MotionBenchMaker sets, plans and smooths every shipped problem.
 demo: build
 	bash scripts/demo.sh $(BUILD)
 
@@ -24,6 +25,12 @@ test: build
 bench: build
 	$(BUILD)/bench/anthroplan_bench --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 	$(BUILD)/bench/anthroplan_planner_bench
+
+# A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; then its table.
+experiments: build
+	/usr/bin/python3 experiments/run_sweep.py experiments/$(PROFILE).yaml --anthroplan $(BUILD)/anthroplan
+	/usr/bin/python3 analysis/sweep_table.py out/experiments/$(PROFILE)/records.jsonl -o out/experiments/$(PROFILE)/table.md
+	@echo "table: out/experiments/$(PROFILE)/table.md"
 
 clean:
 	rm -rf $(BUILD)

@@ -27,3 +27,6 @@ anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)
 anthroplan_test(test_smoothing SOURCES smoothing/test_smoothing.cpp LIBS anthroplan_smoothing)
 anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anthroplan_baselines)
+# The experiment runner end to end (Debian's python3 with python3-yaml).
+add_test(NAME Experiments.SweepRecordsResumesAndTabulates
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_sweep.py $<TARGET_FILE:anthroplan>)

@@ -1,0 +1,21 @@
+# The full profile (make experiments PROFILE=full): every shipped problem and the first 100 MotionBenchMaker
+# Baxter problems of each set, anthroplan against every OMPL planner, ten seeds, 30 s per run. Hours.
+format: anthroplan-sweep/1
+name: full
+time_limit_s: 30
+memory_limit_mb: 6000
+problems:
+  - data/problems/human_simple.yaml
+  - data/problems/human_clutter.yaml
+  - data/problems/bomb_robot_simple.yaml
+  - data/problems/bomb_robot_clutter.yaml
+  - data/problems/bomb_robot_clutter_paper_groups.yaml
+  - data/problems/two_apertures.yaml
+  - data/problems/box_reach.yaml
+  - data/problems/human48_two_apertures.yaml
+  - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 100}
+  - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 100}
+planners: [cgroups, "ompl:RRTConnect", "ompl:PRM", "ompl:LazyPRM", "ompl:KPIECE1", "ompl:BiTRRT", "ompl:RRTstar"]
+settings:
+  - {label: default, args: []}
+seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]

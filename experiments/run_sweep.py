@@ -1,0 +1,204 @@
+#!/usr/bin/python3
+"""Runs an experiment sweep: problems x planners x settings x seeds, one `anthroplan plan` process per run.
+
+Usage: run_sweep.py SWEEP.yaml [--out DIR] [--jobs N] [--anthroplan BIN] [--quiet]
+
+The sweep file (format anthroplan-sweep/1):
+
+    format: anthroplan-sweep/1
+    name: quick
+    time_limit_s: 10            # passed as --time-limit; the process is killed 30 s after it
+    memory_limit_mb: 4000       # address-space limit of each run
+    problems:                   # problem files (relative to the repository root), or published parts
+      - data/problems/human_simple.yaml
+      - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 3}   # MotionBenchMaker problems 1..3
+    planners: [cgroups, ompl:RRTConnect]
+    settings:                   # optional: labelled extra arguments (ablations); default one empty set
+      - {label: default, args: []}
+    seeds: [1, 2]
+
+Each run's result record (FORMATS.md) goes to DIR/runs/RUN.json and, with the run's identity (`run`:
+problem, planner, setting, seed), as one line of DIR/records.jsonl. Runs already in records.jsonl are
+skipped, so an interrupted sweep resumes where it stopped. A run that crashes, exceeds its memory or hangs
+is recorded with status "crashed" and its exit code: it costs that run only. Runs go to N parallel processes
+(default: the number of cores), each planning on one thread.
+"""
+import argparse
+import concurrent.futures
+import hashlib
+import json
+import os
+import resource
+import subprocess
+import sys
+import threading
+import time
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+KNOWN_KEYS = {"format", "name", "time_limit_s", "memory_limit_mb", "problems", "planners", "settings", "seeds"}
+
+
+class SweepError(Exception):
+    pass
+
+
+def load_sweep(path):
+    try:
+        with open(path) as f:
+            sweep = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        raise SweepError(f"{path}: {e}")
+    if not isinstance(sweep, dict):
+        raise SweepError(f"{path}: expected a mapping with format: anthroplan-sweep/1")
+    unknown = set(sweep) - KNOWN_KEYS
+    if unknown:
+        raise SweepError(f"{path}: unknown key(s) {', '.join(sorted(unknown))} (expected {', '.join(sorted(KNOWN_KEYS))})")
+    if sweep.get("format") != "anthroplan-sweep/1":
+        raise SweepError(f"{path}: format: expected anthroplan-sweep/1, got {sweep.get('format')!r}")
+    for key in ("name", "problems", "planners", "seeds"):
+        if key not in sweep:
+            raise SweepError(f"{path}: missing key '{key}'")
+    if not isinstance(sweep["seeds"], list) or not all(isinstance(s, int) and s >= 0 for s in sweep["seeds"]):
+        raise SweepError(f"{path}: seeds: expected a list of non-negative integers")
+    sweep.setdefault("time_limit_s", 10)
+    sweep.setdefault("memory_limit_mb", 4000)
+    sweep.setdefault("settings", [{"label": "default", "args": []}])
+    return sweep
+
+
+def expand_problems(sweep, build_dir):
+    """Each problem as (label, arguments of `anthroplan plan` that name it)."""
+    out = []
+    for p in sweep["problems"]:
+        if isinstance(p, str):
+            path = os.path.join(ROOT, p)
+            if not os.path.isfile(path):
+                raise SweepError(f"problem {p}: no such file")
+            out.append((os.path.splitext(os.path.basename(p))[0], [path]))
+        elif isinstance(p, dict) and set(p) <= {"mbm", "first"} and "mbm" in p:
+            directory = os.path.join(build_dir, "mbm", "problems", p["mbm"])
+            if not os.path.isdir(directory):
+                raise SweepError(f"problem set {p['mbm']}: no directory {directory} (build first)")
+            baxter = os.path.join(ROOT, "data", "external", "baxter")
+            for n in range(1, int(p.get("first", 1)) + 1):
+                out.append((f"{p['mbm']}/{n:04d}", ["--urdf", os.path.join(baxter, "baxter_mbm.urdf"),
+                                                    "--srdf", os.path.join(baxter, "baxter.srdf"),
+                                                    "--scene", os.path.join(directory, f"scene{n:04d}.yaml"),
+                                                    "--request", os.path.join(directory, f"request{n:04d}.yaml")]))
+        else:
+            raise SweepError(f"problem {p!r}: expected a path or {{mbm: SET, first: N}}")
+    return out
+
+
+def expand_runs(sweep, build_dir):
+    runs = []
+    for problem, problem_args in expand_problems(sweep, build_dir):
+        for planner in sweep["planners"]:
+            for setting in sweep["settings"]:
+                if not isinstance(setting, dict) or set(setting) - {"label", "args"} or "label" not in setting:
+                    raise SweepError(f"setting {setting!r}: expected {{label: L, args: [...]}}")
+                for seed in sweep["seeds"]:
+                    identity = {"problem": problem, "planner": planner, "setting": setting["label"], "seed": seed}
+                    key = hashlib.sha1(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:16]
+                    args = (problem_args + ["--planner", planner, "--seed", str(seed), "--threads", "1",
+                                            "--time-limit", str(sweep["time_limit_s"]), "--quiet"]
+                            + [str(a) for a in setting.get("args", [])])
+                    runs.append({"id": key, "identity": identity, "args": args})
+    return runs
+
+
+def done_ids(records_path):
+    ids = set()
+    if os.path.exists(records_path):
+        with open(records_path) as f:
+            for line in f:
+                line = line.strip()
+                if line:
+                    try:
+                        ids.add(json.loads(line)["run"]["id"])
+                    except (ValueError, KeyError):
+                        pass  # a line cut short by a crash of the runner itself: that run is redone
+    return ids
+
+
+def execute(run, binary, out_dir, time_limit_s, memory_limit_mb):
+    record_path = os.path.join(out_dir, "runs", run["id"] + ".json")
+    limit = memory_limit_mb * 1024 * 1024
+
+    def limits():
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+    started = time.monotonic()
+    try:
+        proc = subprocess.run([binary, "plan"] + run["args"] + ["-o", record_path], cwd=ROOT, preexec_fn=limits,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=time_limit_s + 30)
+        code, err = proc.returncode, proc.stderr.decode(errors="replace")[-2000:]
+    except subprocess.TimeoutExpired:
+        code, err = "killed", f"killed after {time_limit_s + 30} s"
+    wall = time.monotonic() - started
+    record = None
+    if code in (0, 1) and os.path.exists(record_path):
+        with open(record_path) as f:
+            record = json.load(f)
+    if record is None:  # crashed, out of memory, hung, or bad input: the run is recorded, the sweep goes on
+        record = {"format": "anthroplan-result/1", "planner": run["identity"]["planner"], "status": "crashed",
+                  "failure": {"group": -1, "reason": f"exit {code}: {err.strip()}"}}
+    record["run"] = dict(run["identity"], id=run["id"], wall_s=wall)
+    return record
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("sweep")
+    ap.add_argument("--out", help="output directory (default out/experiments/NAME)")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--anthroplan", default=os.path.join(ROOT, "build", "anthroplan"))
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args()
+    try:
+        sweep = load_sweep(a.sweep)
+        runs = expand_runs(sweep, os.path.dirname(a.anthroplan))
+    except SweepError as e:
+        print(f"run_sweep: {e}", file=sys.stderr)
+        return 2
+    out_dir = a.out or os.path.join(ROOT, "out", "experiments", sweep["name"])
+    os.makedirs(os.path.join(out_dir, "runs"), exist_ok=True)
+    records_path = os.path.join(out_dir, "records.jsonl")
+    finished = done_ids(records_path)
+    todo = [r for r in runs if r["id"] not in finished]
+    show = sys.stderr.isatty() and not a.quiet
+    lock = threading.Lock()
+    started = time.monotonic()
+    count = 0
+    if not a.quiet:
+        print(f"{sweep['name']}: {len(runs)} runs, {len(runs) - len(todo)} already recorded, {len(todo)} to go "
+              f"on {a.jobs} processes", file=sys.stderr)
+    with open(records_path, "a") as records, concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        futures = [pool.submit(execute, r, a.anthroplan, out_dir, sweep["time_limit_s"], sweep["memory_limit_mb"])
+                   for r in todo]
+        try:
+            for f in concurrent.futures.as_completed(futures):
+                record = f.result()
+                with lock:
+                    records.write(json.dumps(record, sort_keys=True) + "\n")
+                    records.flush()
+                    count += 1
+                    if show:
+                        elapsed = time.monotonic() - started
+                        eta = elapsed / count * (len(todo) - count)
+                        print(f"\r  {count}/{len(todo)} runs, {elapsed:.0f} s, about {eta:.0f} s to go   ",
+                              end="", file=sys.stderr, flush=True)
+        except KeyboardInterrupt:
+            for f in futures:
+                f.cancel()
+            print("\ninterrupted: rerun the same command to resume", file=sys.stderr)
+            return 130
+    if show:
+        print(file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

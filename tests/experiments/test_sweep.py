@@ -1,0 +1,75 @@
+#!/usr/bin/python3
+"""The experiment runner end to end on a tiny sweep: records, resuming, a failing run recorded, the table.
+
+Usage: test_sweep.py ANTHROPLAN_BINARY
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SWEEP = """format: anthroplan-sweep/1
+name: tiny
+time_limit_s: 5
+problems: [data/problems/human_simple.yaml]
+planners: [cgroups, "ompl:RRTConnect"]
+settings:
+  - {label: default, args: [--smooth, shortcut]}
+  - {label: broken, args: [--resolution, x]}
+seeds: [1]
+"""
+
+
+def run(*args):
+    return subprocess.run([sys.executable] + list(args), cwd=ROOT, capture_output=True, text=True)
+
+
+def main():
+    binary = sys.argv[1]
+    failures = []
+
+    def check(cond, what):
+        if not cond:
+            failures.append(what)
+
+    with tempfile.TemporaryDirectory() as tmp:
+        sweep = os.path.join(tmp, "tiny.yaml")
+        with open(sweep, "w") as f:
+            f.write(SWEEP)
+        out = os.path.join(tmp, "out")
+        first = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary, "--quiet")
+        check(first.returncode == 0, f"first sweep exit {first.returncode}: {first.stderr}")
+        with open(os.path.join(out, "records.jsonl")) as f:
+            records = [json.loads(line) for line in f if line.strip()]
+        check(len(records) == 4, f"4 records expected, got {len(records)}")
+        by = {(r["run"]["planner"], r["run"]["setting"]): r for r in records}
+        for planner in ("cgroups", "ompl:RRTConnect"):
+            r = by.get((planner, "default"), {})
+            check(r.get("status") == "solved" and r.get("metrics", {}).get("certified") is True,
+                  f"{planner}: solved and certified expected, got {r.get('status')}")
+            check(r.get("format") == "anthroplan-result/1", f"{planner}: a result record expected")
+            bad = by.get((planner, "broken"), {})
+            check(bad.get("status") == "crashed" and "exit 2" in bad.get("failure", {}).get("reason", ""),
+                  f"{planner}: the broken setting should be recorded as crashed with exit 2, got {bad.get('status')}")
+        again = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary)
+        check(again.returncode == 0 and "4 already recorded, 0 to go" in again.stderr, f"resume: {again.stderr}")
+        with open(os.path.join(out, "records.jsonl")) as f:
+            check(sum(1 for line in f if line.strip()) == 4, "resuming must not add records")
+        table = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"))
+        check(table.returncode == 0 and "| human_simple | cgroups [default] | 1 | 1/1 |" in table.stdout, f"table: {table.stdout}{table.stderr}")
+        latex = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"), "--latex")
+        check("\\begin{tabular}" in latex.stdout, "LaTeX table expected")
+        bad_sweep = os.path.join(tmp, "bad.yaml")
+        with open(bad_sweep, "w") as f:
+            f.write(SWEEP.replace("seeds:", "seedz:"))
+        bad = run("experiments/run_sweep.py", bad_sweep, "--out", out, "--anthroplan", binary)
+        check(bad.returncode == 2 and "seedz" in bad.stderr, f"a mistyped key must exit 2 naming it: {bad.stderr}")
+    for f in failures:
+        print("FAILED:", f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
