@@ -272,7 +272,7 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius)) return true;
   return cover_clear(g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_WB, s.center);
-    return env_->clear_of(c, s.radius) || env_->signed_distance(c, s.radius) > s.radius;
+    return env_->clear_of(c, s.radius) || env_->ball_free(c, s.radius);
   });
 }
 
@@ -289,7 +289,7 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   const EnvironmentGeometry& field = link_field(large);
   return cover_clear(small_g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_LS, s.center);
-    return field.clear_of(c, s.radius) || field.signed_distance(c, s.radius) > s.radius;
+    return field.clear_of(c, s.radius) || field.ball_free(c, s.radius);
   });
 }
 
@@ -570,7 +570,7 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     const bool spheres_clear = cover_clear(g.cover_B, [&](const Sphere& s) {
       const Vec3 c = transform_point(X_WB, s.center);
       const double r = s.radius + m;
-      return env_->clear_of(c, r) || env_->signed_distance(c, r) > r;
+      return env_->clear_of(c, r) || env_->ball_free(c, r);
     });
     if (spheres_clear) continue;
     if (link_env_separated(state, l, m, std::min(m, margins.vertical_m[l]))) continue;
@@ -598,7 +598,7 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     const bool clear = cover_clear(small_g.cover_B, [&](const Sphere& s) {
       const Vec3 c = transform_point(X_LS, s.center);
       const double r = s.radius + m;
-      return field.clear_of(c, r) || field.signed_distance(c, r) > r;
+      return field.clear_of(c, r) || field.ball_free(c, r);
     });
     if (!clear) return false;
   }

@@ -253,6 +253,58 @@ double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* c
   return in ? -d : d;
 }
 
+namespace {
+
+struct AnyWithinState {
+  const std::vector<ObstaclePiece>* pieces;
+  const std::vector<int>* geometry_piece;
+  Vec3 p;
+  double r_sq;
+  bool hit;
+};
+
+bool any_within_callback(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<AnyWithinState*>(args->userPtr);
+  const ObstaclePiece& piece = (*s->pieces)[(*s->geometry_piece)[args->geomID]];
+  const auto& t = piece.mesh_W.triangles[args->primID];
+  const Vec3 c = closest_point_on_triangle(s->p, piece.mesh_W.vertices[t[0]], piece.mesh_W.vertices[t[1]],
+                                           piece.mesh_W.vertices[t[2]]);
+  if ((c - s->p).squaredNorm() <= s->r_sq) {
+    s->hit = true;
+    args->query->radius = 0.f;  // found one: the query may stop
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
+  for (int i : box_pieces_) {
+    const ObstaclePiece& b = pieces_[i];
+    if (box_distance(b.bounds, p) > r) continue;
+    const Vec3 l = b.box_axes.transpose() * (p - b.box_centre);
+    if ((l.cwiseAbs() - b.box_half).cwiseMax(0.0).squaredNorm() <= r * r) return false;  // inside counts as 0
+  }
+  if (embree_empty_) return true;
+  AnyWithinState s{&pieces_, &embree_->geometry_piece, p, r * r, false};
+  point_query(embree_->scene, p, r, extent_, any_within_callback, &s);
+  if (s.hit) return false;
+  // No surface within r: p is outside every other piece, or more than r deep inside one.
+  for (const ObstaclePiece& piece : pieces_) {
+    if (piece.is_box || !box_contains(piece.bounds, p)) continue;
+    if (piece.convex) {
+      bool in = true;
+      for (const auto& pl : piece.planes)
+        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { in = false; break; }
+      if (in) return false;
+    } else if (piece.exact->closed() && piece.exact->contains(p)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const {
   hits.clear();
   if (pieces_.empty()) return;

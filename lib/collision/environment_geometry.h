@@ -56,6 +56,10 @@ class EnvironmentGeometry {
   /// O(log n) through Embree's BVH.
   double signed_distance(const Vec3& p, double max_m = 1e300, Vec3* closest_W = nullptr) const;
 
+  /// True when the ball of radius r around p holds no point of any obstacle: exact (double precision; box
+  /// pieces in closed form), stopping at the first piece that comes within r. Cheaper than signed_distance.
+  bool ball_free(const Vec3& p, double r) const;
+
   /// Per obstacle piece within max_m of p: its index, the distance from p to the piece's surface, the nearest
   /// point, and whether p is inside the piece. Unordered. O(log n + hits).
   struct PieceHit {
