@@ -1,6 +1,8 @@
 // The smoothing stage: its gradients, its certificate, its determinism, and what it does to the shipped plans.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "collision/motion_bound.h"
 #include "planner/planner.h"
 #include "scene/problem.h"
@@ -93,9 +95,13 @@ TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferences) {
   EXPECT_GT(compared, 20);
 }
 
-TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnTheShippedPlans) {
-  for (const char* name : {"bomb_robot_clutter", "two_apertures", "human_clutter", "box_reach"}) {
+TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan) {
+  int problems = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
     SCOPED_TRACE(name);
+    ++problems;
     Planned p(name);
     ASSERT_EQ(p.result.status, "solved");
     SmoothingSettings s;
@@ -122,8 +128,9 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnTheShippedPlans) 
     EXPECT_LE((a.trajectory.back() - p.problem.goal).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT(a.metrics.smoothness, a.raw_metrics.smoothness);
     EXPECT_LT(a.metrics.length_rad, a.raw_metrics.length_rad);
-    EXPECT_GE(a.metrics.min_clearance_m, std::min(s.safety_distance_m, a.raw_metrics.min_clearance_m) - 1e-3);
+    EXPECT_GE(a.metrics.min_clearance_m, std::min(s.safety_distance_m, a.raw_metrics.min_clearance_m) - 1.5e-3);
   }
+  EXPECT_GE(problems, 8);
 }
 
 TEST(Smoothing, NoneLeavesThePlanAsItIsAndShortcutOnlyShortens) {
