@@ -102,11 +102,7 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
   std::call_once(seeded, [&] {
     ompl::RNG::setSeed(settings.seed);
   });
-  FigureState state;
-  forward_kinematics(f, problem.start, state);
-  if (world.in_collision_exact(state, world.full_query())) r.status = "start_in_collision";
-  forward_kinematics(f, problem.goal, state);
-  if (r.status == "no_path" && world.in_collision_exact(state, world.full_query())) r.status = "goal_in_collision";
+  r.status = endpoint_status(problem, world);
   if (r.status != "no_path") {
     r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;

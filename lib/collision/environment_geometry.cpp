@@ -31,6 +31,17 @@ bool box_contains(const Aabb& b, const Vec3& p) {
   return (p.array() >= b.lo.array()).all() && (p.array() <= b.hi.array()).all();
 }
 
+/// p inside or on the piece: a plane test (1e-12 m towards "inside") for convex pieces, the exact test for
+/// closed meshes; never for open ones.
+bool piece_contains(const ObstaclePiece& piece, const Vec3& p) {
+  if (piece.convex) {
+    for (const auto& pl : piece.planes)
+      if (pl.head<3>().dot(p) - pl[3] > 1e-12) return false;
+    return true;
+  }
+  return piece.exact->closed() && piece.exact->contains(p);
+}
+
 /// Outward face planes (n, d: n·p <= d inside) of a convex mesh.
 std::vector<Eigen::Vector4d> face_planes(const TriangleMesh& m) {
   std::vector<Eigen::Vector4d> planes;
@@ -193,15 +204,7 @@ EnvironmentGeometry::~EnvironmentGeometry() = default;
 
 bool EnvironmentGeometry::inside(const Vec3& p) const {
   for (const ObstaclePiece& piece : pieces_) {
-    if (!box_contains(piece.bounds, p)) continue;
-    if (piece.convex) {
-      bool in = true;
-      for (const auto& pl : piece.planes)
-        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { in = false; break; }
-      if (in) return true;
-    } else if (piece.exact->closed() && piece.exact->contains(p)) {
-      return true;
-    }
+    if (box_contains(piece.bounds, p) && piece_contains(piece, p)) return true;
   }
   return false;
 }
@@ -292,15 +295,7 @@ bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
   if (s.hit) return false;
   // No surface within r: p is outside every other piece, or more than r deep inside one.
   for (const ObstaclePiece& piece : pieces_) {
-    if (piece.is_box || !box_contains(piece.bounds, p)) continue;
-    if (piece.convex) {
-      bool in = true;
-      for (const auto& pl : piece.planes)
-        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { in = false; break; }
-      if (in) return false;
-    } else if (piece.exact->closed() && piece.exact->contains(p)) {
-      return false;
-    }
+    if (!piece.is_box && box_contains(piece.bounds, p) && piece_contains(piece, p)) return false;
   }
   return true;
 }
@@ -320,14 +315,7 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
   size_t kept = 0;
   for (auto& h : hits) {
     if (h.distance_m > max_m) continue;
-    const ObstaclePiece& piece = pieces_[h.piece];
-    if (piece.convex) {
-      h.inside = true;
-      for (const auto& pl : piece.planes)
-        if (pl.head<3>().dot(p) - pl[3] > 1e-12) { h.inside = false; break; }
-    } else {
-      h.inside = piece.exact->closed() && piece.exact->contains(p);
-    }
+    h.inside = piece_contains(pieces_[h.piece], p);
     hits[kept++] = h;
   }
   hits.resize(kept);

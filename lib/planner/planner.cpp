@@ -77,11 +77,7 @@ class Planner {
   PlanResult run() {
     const auto t0 = t0_ = Clock::now();
     PlanResult r;
-    FigureState state;
-    forward_kinematics(figure_, problem_.start, state);
-    if (world_.in_collision_exact(state, world_.full_query())) r.status = "start_in_collision";
-    forward_kinematics(figure_, problem_.goal, state);
-    if (r.status == "no_path" && world_.in_collision_exact(state, world_.full_query())) r.status = "goal_in_collision";
+    r.status = endpoint_status(problem_, world_);
     if (r.status != "no_path") {
       r.time_total_s = seconds_since(t0);
       return r;
@@ -501,6 +497,15 @@ class Planner {
 };
 
 }  // namespace
+
+std::string endpoint_status(const Problem& problem, const CollisionWorld& world) {
+  FigureState state;
+  forward_kinematics(*problem.figure, problem.start, state);
+  if (world.in_collision_exact(state, world.full_query())) return "start_in_collision";
+  forward_kinematics(*problem.figure, problem.goal, state);
+  if (world.in_collision_exact(state, world.full_query())) return "goal_in_collision";
+  return "no_path";
+}
 
 PlanResult plan(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world) {
   return Planner(problem, settings, world).run();

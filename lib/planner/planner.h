@@ -73,6 +73,10 @@ struct PlanResult {
   int smoothing_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
 };
 
+/// "start_in_collision" or "goal_in_collision" (exact test) when the problem's start or goal collides, else
+/// "no_path": where every planner's result begins.
+std::string endpoint_status(const Problem& problem, const CollisionWorld& world);
+
 /// Plans the problem. Expected failures are results (status and failure); misuse throws
 /// std::invalid_argument (e.g. a joint in no group whose start and goal differ).
 PlanResult plan(const Problem& problem, const PlannerSettings& settings);
