@@ -3,9 +3,11 @@
 #include <Eigen/Core>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/rng.h"
 #include "model/figure.h"
@@ -18,6 +20,15 @@ inline const std::string kBaxterUrdf = kData + "/external/baxter/baxter.urdf";
 inline const std::string kBaxterMbmUrdf = kData + "/external/baxter/baxter_mbm.urdf";
 inline const std::string kBaxterSrdf = kData + "/external/baxter/baxter.srdf";
 inline const std::string kHumanGazeboUrdf = kData + "/external/human-gazebo/humanSubject01_48dof.urdf";
+
+/// The shipped problem files (data/problems/*.yaml), sorted.
+inline std::vector<std::filesystem::path> shipped_problems() {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(kData + "/problems"))
+    if (e.path().extension() == ".yaml") out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
 
 /// A fresh directory under the system temp dir, removed when the object dies.
 class TempDir {

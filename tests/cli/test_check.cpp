@@ -77,13 +77,12 @@ TEST(CheckCommand, BrokenInputsGiveAClearErrorAndExitTwoNeverACrash) {
 
 TEST(CheckCommand, EveryShippedProblemHasAValidStartAndGoal) {
   int problems = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
-    if (entry.path().extension() != ".yaml") continue;
+  for (const auto& path : test::shipped_problems()) {
     ++problems;
-    const CommandRun r = run_anthroplan("check " + entry.path().string(), test::kData);
-    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.out << r.err;
+    const CommandRun r = run_anthroplan("check " + path.string(), test::kData);
+    EXPECT_EQ(r.exit_code, 0) << path << "\n" << r.out << r.err;
   }
-  EXPECT_GE(problems, 3);
+  EXPECT_GE(problems, 8);
 }
 
 TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {

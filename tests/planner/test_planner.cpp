@@ -125,12 +125,11 @@ TEST(Grouping, DerivedDepthFirstRightArmLeftArmHeadThenLegs) {
 
 TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
   int problems = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = entry.path().stem().string();
+  for (const auto& path : test::shipped_problems()) {
+    const std::string name = path.stem().string();
     SCOPED_TRACE(name);
     ++problems;
-    const Problem p = load_problem(entry.path().string());
+    const Problem p = load_problem(path.string());
     PlannerSettings s;
     const PlanResult r = plan(p, s);
     ASSERT_EQ(r.status, "solved") << r.failure_reason;

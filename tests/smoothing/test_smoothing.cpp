@@ -97,9 +97,8 @@ TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferences) {
 
 TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan) {
   int problems = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::kData + "/problems")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = entry.path().stem().string();
+  for (const auto& path : test::shipped_problems()) {
+    const std::string name = path.stem().string();
     SCOPED_TRACE(name);
     ++problems;
     Planned p(name);
