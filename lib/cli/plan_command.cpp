@@ -32,6 +32,8 @@ const char* kHelp =
     "  --evaluation E             eager (default: full slices) or lazy (cells the search reaches; with --search cells)\n"
     "  --branch-order A,B,...     default right_arm,left_arm,head,right_leg,left_leg\n"
     "  --backtracks N             backtracking budget (default 12)\n"
+    "  --first-group-linkage L    what the base group checks (the paper's Figure 3): own_links (default),\n"
+    "                             full_torso, upright_thickness, minimum_dimension\n"
     "  --lookahead on|off         also check later groups' links on their straight start-goal line (default on)\n"
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
@@ -125,6 +127,8 @@ int plan_command(const std::vector<std::string>& args) {
             throw std::invalid_argument("--branch-order: unknown branch '" + b + "' (right_arm, left_arm, head, right_leg, left_leg)");
           settings.grouping.branch_order.push_back(b);
         }
+      } else if (a == "--first-group-linkage") {
+        settings.first_group_linkage = parse_first_group_linkage(value());
       } else if (a == "--lookahead") settings.lookahead = on_off(a, value());
       else if (a == "--repair") settings.repair = on_off(a, value());
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());

@@ -119,6 +119,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   for (const auto& b : settings.grouping.branch_order) j.value(b);
   j.end_array();
   j.key("backtrack_budget").value(settings.backtrack_budget);
+  j.key("first_group_linkage").value(first_group_linkage_name(settings.first_group_linkage));
   j.key("lookahead").value(settings.lookahead);
   j.key("repair").value(settings.repair);
   j.key("block_classification").value(settings.block_classification);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace anthroplan {
@@ -72,7 +73,9 @@ class Planner {
  public:
   Planner(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world)
       : problem_(problem), figure_(*problem.figure), settings_(settings), world_(world), bound_(world_),
-        groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {}
+        groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {
+    prepare_first_group_linkage();
+  }
 
   PlanResult run() {
     const auto t0 = t0_ = Clock::now();
@@ -223,6 +226,53 @@ class Planner {
     }
   }
 
+  /// The first group's linkage (FirstGroupLinkage): its query, and for the column linkages a figure with the
+  /// column added to the root body and a world of it.
+  void prepare_first_group_linkage() {
+    const FirstGroupLinkage linkage = settings_.first_group_linkage;
+    if (linkage == FirstGroupLinkage::own_links || groups_.empty() || groups_[0].branch != "base") return;
+    std::vector<int> spine;
+    for (const GroupSpec& g : groups_)
+      if (g.branch == "spine") spine.insert(spine.end(), g.links.begin(), g.links.end());
+    std::vector<int> links = groups_[0].links;
+    if (linkage == FirstGroupLinkage::full_torso || spine.empty()) {
+      links.insert(links.end(), spine.begin(), spine.end());
+      first_query_ = std::make_unique<CollisionQuery>(world_.make_query(links, {}));
+      return;
+    }
+    // The torso's world box in the start posture.
+    FigureState state;
+    forward_kinematics(figure_, problem_.start, state);
+    Aabb box;
+    for (int l : spine) {
+      const Pose X_WL = link_pose(figure_, state, l);
+      for (const PlacedShape& ps : figure_.links()[l].collision)
+        for (const Vec3& v : circumscribing_polyhedron(ps.shape).vertices) box.extend(X_WL * (ps.X_FS * v));
+    }
+    const Vec3 extent = box.hi - box.lo;
+    const double thickness = std::min(extent.x(), extent.y());
+    const double least = std::min(thickness, extent.z());
+    const bool upright = linkage == FirstGroupLinkage::upright_thickness;
+    const double height = upright ? extent.z() : least;
+    const Vec3 centre(0.5 * (box.lo.x() + box.hi.x()), 0.5 * (box.lo.y() + box.hi.y()), box.lo.z() + 0.5 * height);
+    // The body the base joints move (the child of the base group's last joint).
+    const int root = figure_.joints()[figure_.dof_joint(groups_[0].dofs.back())].child_body;
+    std::vector<Link> all = figure_.links();
+    std::vector<Body> bodies = figure_.bodies();
+    Link column;
+    column.name = "first_group_column";
+    column.body = root;
+    column.X_BL = state.X_WB[root].inverse() * Pose(Eigen::Translation3d(centre));
+    column.collision.push_back({Shape::cylinder(0.5 * (upright ? thickness : least), height), Pose::Identity()});
+    bodies[root].links.push_back(static_cast<int>(all.size()));
+    all.push_back(column);
+    proxy_figure_ = std::make_unique<Figure>(figure_.name(), all, bodies, figure_.joints(),
+                                             std::vector<std::pair<std::string, std::string>>{});
+    proxy_world_ = std::make_unique<CollisionWorld>(*proxy_figure_, problem_.scene.environment, problem_.scene.allowed);
+    links.push_back(static_cast<int>(all.size()) - 1);
+    first_query_ = std::make_unique<CollisionQuery>(proxy_world_->make_query(links, {}));
+  }
+
   /// Widens [lo, hi] (per DOF) to hold the values of the DOFs of groups 0..k while group k's parameter runs
   /// over [t0, t1].
   void chain_ranges(int k, double t0, double t1, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
@@ -276,7 +326,9 @@ class Planner {
       const GroupSpec& g = groups_[k];
       // Variants for backtracking: as set; more clearance; the other search; no clearance; then, with
       // lookahead, the same four without it.
-      const bool lookahead = settings_.lookahead && variant[k] < kVariants / 2;
+      // A first group with a linkage of the paper's Figure 3 checks that linkage instead (no lookahead).
+      const bool linkage = k == 0 && first_query_ != nullptr;
+      const bool lookahead = settings_.lookahead && variant[k] < kVariants / 2 && !linkage;
       GroupSearchSettings s = base;
       const int v = variant[k] % 4;
       if (v == 1) s.clearance_cells += 2;
@@ -293,7 +345,8 @@ class Planner {
         from.push_back(problem_.start[d]);
         to.push_back(problem_.goal[d]);
       }
-      const CollisionQuery query = query_for(k, lookahead);
+      const CollisionQuery query = linkage ? *first_query_ : query_for(k, lookahead);
+      const CollisionWorld& checker = linkage && proxy_world_ ? *proxy_world_ : world_;
       const Eigen::VectorXd start = problem_.start;
       std::vector<char> later(figure_.dof_count(), 0);
       for (size_t j = k + 1; j < groups_.size(); ++j)
@@ -314,7 +367,7 @@ class Planner {
       auto forbidden = [&](const std::vector<double>& p) {
         FigureState state;
         forward_kinematics(figure_, configuration(p), state);
-        return world_.in_collision(state, query);
+        return checker.in_collision(state, query);
       };
       // A box of the group's Cspace is free when, at its centre, every checked link keeps more clearance
       // than it can move within the box: its own joints by the box's half-widths, earlier groups' joints as
@@ -349,7 +402,9 @@ class Planner {
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
       } else if (!(lookahead && g.has_parameter && assumed_path(k, from, to, forbidden, found))) {
-        found = search_group(grid, from, to, forbidden, s, settings_.block_classification ? BlockTest(block_free) : BlockTest());
+        // (The motion bound is of the planning world: not for a linkage's own world.)
+        const bool blocks = settings_.block_classification && &checker == &world_;
+        found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
       }
       // Eager classification is the Cspace time; the rest (searches, lazy cells, the lookahead check) search.
       r.time_cspace_s += found.classify_s;
@@ -493,10 +548,32 @@ class Planner {
   std::string certification_failure_;
   Clock::time_point t0_;  ///< when run() started (the time limit counts from here)
   std::vector<std::string> assumed_failures_;  ///< groups that took their straight-line motion, and why
+  /// The first group's linkage (null: its own links), and the figure and world with a column, when it has one.
+  std::unique_ptr<CollisionQuery> first_query_;
+  std::unique_ptr<Figure> proxy_figure_;
+  std::unique_ptr<CollisionWorld> proxy_world_;
   int resolution_ = 0;  ///< cells per axis of the current attempt
 };
 
 }  // namespace
+
+const char* first_group_linkage_name(FirstGroupLinkage l) {
+  switch (l) {
+    case FirstGroupLinkage::own_links: return "own_links";
+    case FirstGroupLinkage::full_torso: return "full_torso";
+    case FirstGroupLinkage::upright_thickness: return "upright_thickness";
+    case FirstGroupLinkage::minimum_dimension: return "minimum_dimension";
+  }
+  return "own_links";
+}
+
+FirstGroupLinkage parse_first_group_linkage(const std::string& name) {
+  for (FirstGroupLinkage l : {FirstGroupLinkage::own_links, FirstGroupLinkage::full_torso,
+                              FirstGroupLinkage::upright_thickness, FirstGroupLinkage::minimum_dimension})
+    if (name == first_group_linkage_name(l)) return l;
+  throw std::invalid_argument("first-group linkage must be own_links, full_torso, upright_thickness or minimum_dimension, not '" +
+                              name + "'");
+}
 
 std::string endpoint_status(const Problem& problem, const CollisionWorld& world) {
   FigureState state;

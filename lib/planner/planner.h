@@ -16,8 +16,20 @@
 
 namespace anthroplan {
 
+/// What the first group (the base point: x, y, yaw) checks, after the paper's Figure 3. `own_links`: the
+/// links that group moves (with lookahead, the later groups' too); `full_torso` (3b): also the spine's links
+/// in their start posture, so that the torso need not move; `upright_thickness` (3c): a vertical column as
+/// thick as the upright torso (its smaller horizontal extent) and as tall, so that the torso may have to
+/// turn; `minimum_dimension` (3d): a column of the torso's smallest extent at its bottom, so that the torso
+/// may have to bend (the paper's Figure 4).
+enum class FirstGroupLinkage { own_links, full_torso, upright_thickness, minimum_dimension };
+const char* first_group_linkage_name(FirstGroupLinkage l);
+/// @throws std::invalid_argument for another name.
+FirstGroupLinkage parse_first_group_linkage(const std::string& name);
+
 struct PlannerSettings {
   GroupingSettings grouping;
+  FirstGroupLinkage first_group_linkage = FirstGroupLinkage::own_links;
   int resolution = 32;               ///< cells per axis of every group grid
   GroupSearchSettings search;        ///< clearance variable, parameter interpretation, search, evaluation
   int backtrack_budget = 12;         ///< re-plans of earlier groups allowed after a group finds no path

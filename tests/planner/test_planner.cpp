@@ -281,6 +281,25 @@ TEST(Planner, AConstructedProblemThatNeedsBacktracking) {
   EXPECT_NE(without.failure_reason.find("backtracking budget spent"), std::string::npos);
 }
 
+TEST(Planner, EveryFirstGroupLinkageOfFigureThreePlansAndCertifies) {
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_simple.yaml");
+  PlannerSettings s;
+  const PlanResult own = plan(p, s);
+  ASSERT_EQ(own.status, "solved");
+  for (FirstGroupLinkage l : {FirstGroupLinkage::full_torso, FirstGroupLinkage::upright_thickness,
+                              FirstGroupLinkage::minimum_dimension}) {
+    SCOPED_TRACE(first_group_linkage_name(l));
+    s.first_group_linkage = l;
+    const PlanResult r = plan(p, s);
+    ASSERT_EQ(r.status, "solved") << r.failure_reason;
+    EXPECT_TRUE(r.certified);
+    ASSERT_FALSE(r.groups.empty());
+    EXPECT_NE(r.groups[0].path, own.groups[0].path);  // the base group checks the linkage, not the lookahead
+    EXPECT_EQ(parse_first_group_linkage(first_group_linkage_name(l)), l);
+  }
+  EXPECT_THROW(parse_first_group_linkage("whole_body"), std::invalid_argument);
+}
+
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
   Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
   p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
