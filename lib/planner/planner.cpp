@@ -293,16 +293,40 @@ class Planner {
 
   /// Group k's links (with lookahead: also every later group's) against the environment and against every
   /// link already planned or fixed to the world.
+  /// Links that keep their start pose in every cell of group k's grid: no DOF that varies there (the group's
+  /// own, the earlier groups' along their paths, the lookahead's) moves them. They are where they are in the
+  /// start configuration, which is free, so no cell need check them (nor pairs of two of them).
+  std::vector<char> still_links(int k, bool lookahead) const {
+    const int n = figure_.dof_count();
+    std::vector<char> varying(n, 0);
+    for (int d : groups_[k].dofs) varying[d] = figure_.upper(d) > figure_.lower(d);
+    if (groups_[k].has_parameter) {
+      Eigen::VectorXd lo = problem_.start, hi = problem_.start;
+      chain_ranges(k - 1, 0.0, 1.0, lo, hi);
+      for (int d = 0; d < n; ++d) varying[d] = varying[d] || hi[d] > lo[d];
+    }
+    if (lookahead)
+      for (size_t j = k + 1; j < groups_.size(); ++j)
+        for (int d : groups_[j].dofs) varying[d] = varying[d] || problem_.start[d] != problem_.goal[d];
+    std::vector<char> still(figure_.links().size(), 1);
+    for (size_t l = 0; l < still.size(); ++l)
+      for (int d = 0; d < n; ++d)
+        if (varying[d] && bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) still[l] = 0;
+    return still;
+  }
+
   CollisionQuery query_for(int k, bool lookahead) const {
     std::vector<int> group_of_link(figure_.links().size(), -1);  // -1: fixed to the world
     for (size_t g = 0; g < groups_.size(); ++g)
       for (int l : groups_[g].links) group_of_link[l] = static_cast<int>(g);
+    const std::vector<char> still = still_links(k, lookahead);
     auto moving = [&](int g) { return lookahead ? g >= k : g == k; };
     std::vector<int> links;
     for (size_t l = 0; l < group_of_link.size(); ++l)
-      if (group_of_link[l] >= 0 && moving(group_of_link[l])) links.push_back(static_cast<int>(l));
+      if (group_of_link[l] >= 0 && moving(group_of_link[l]) && !still[l]) links.push_back(static_cast<int>(l));
     std::vector<std::pair<int, int>> pairs;
     for (auto [a, b] : world_.full_query().self_pairs()) {
+      if (still[a] && still[b]) continue;
       const int ga = group_of_link[a], gb = group_of_link[b];
       if ((moving(ga) && (gb <= k || moving(gb))) || (moving(gb) && ga <= k)) pairs.emplace_back(a, b);
     }
