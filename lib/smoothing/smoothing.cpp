@@ -126,6 +126,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   opt.add_inequality_mconstraint(constraint_callback, &wp, std::vector<double>(wp.constraints(), 1e-5));
   opt.set_maxeval(s.max_evaluations);
   opt.set_xtol_rel(1e-5);
+  opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
   if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
   std::vector<double> best = x;
   double objective = 0;
