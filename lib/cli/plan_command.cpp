@@ -19,7 +19,8 @@ namespace {
 const char* kHelp =
     "usage: anthroplan plan PROBLEM.yaml -o RESULT.json [options]\n"
     "       anthroplan plan --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml -o RESULT.json [options]\n\n"
-    "Plans with the Cspace-group planner and writes the result record (FORMATS.md).\n"
+    "Plans with the Cspace-group planner (or an OMPL baseline), smooths, certifies and writes the result\n"
+    "record (FORMATS.md).\n"
     "Options:\n"
     "  -o, --output FILE          result record (JSON); required\n"
     "  --planner P                cgroups (default: the Cspace-group planner) or ompl:NAME, NAME one of\n"
@@ -45,7 +46,8 @@ const char* kHelp =
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"
     "  --time-limit S             seconds (default 60)\n"
-    "  --seed N                   seeds the local repair (default 1; same seed, same result)\n"
+    "  --seed N                   seeds the local repair, the smoothing and OMPL (default 1; same seed, same\n"
+    "                             result)\n"
     "  --package-path DIR         where package:// meshes are looked up (repeatable)\n"
     "  --quiet                    no progress lines\n";
 
