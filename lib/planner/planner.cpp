@@ -338,6 +338,9 @@ class Planner {
     paths_.clear();
     r.groups.clear();
     std::vector<int> variant(n, 0);
+    // With lookahead, what later groups' joints are assumed to do: 0 the straight start-goal line, 1 held at
+    // their goal, 2 held at their start (each tried when the one before finds no path).
+    std::vector<int> pose_mode(n, 0);
     const int kVariants = settings_.lookahead ? 8 : 4;
     int k = 0;
     while (k < n) {
@@ -379,8 +382,9 @@ class Planner {
         Eigen::VectorXd q = start;
         const int off = g.has_parameter ? 1 : 0;
         if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
-          // (the first group has none: there, its own progress from its start towards its goal)
-          const double u = progress(g, p);
+          // (the first group has none: there, its own progress from its start towards its goal); or, as
+          // the next guesses, held at their goal, or at their start
+          const double u = pose_mode[k] == 0 ? progress(g, p) : pose_mode[k] == 1 ? 1.0 : 0.0;
           for (int d = 0; d < figure_.dof_count(); ++d)
             if (later[d]) q[d] = problem_.start[d] + u * (problem_.goal[d] - problem_.start[d]);
         }
@@ -406,7 +410,7 @@ class Planner {
           hi[g.dofs[i]] = std::max(hi[g.dofs[i]], c[off + i] + half[off + i]);
         }
         Eigen::VectorXd dev = (hi - q).cwiseMax(q - lo);
-        if (lookahead) {
+        if (lookahead && pose_mode[k] == 0) {
           const double u = progress(g, c);
           const double du = g.has_parameter ? std::max(std::clamp(c[0] + half[0], 0.0, 1.0) - u, u - std::clamp(c[0] - half[0], 0.0, 1.0))
                                             : std::max(u, 1.0 - u);
@@ -425,7 +429,7 @@ class Planner {
         found.found = true;
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
-      } else if (!(lookahead && g.has_parameter && assumed_path(k, from, to, forbidden, found))) {
+      } else if (!(lookahead && pose_mode[k] == 0 && g.has_parameter && assumed_path(k, from, to, forbidden, found))) {
         // (The motion bound is of the planning world: not for a linkage's own world.)
         const bool blocks = settings_.block_classification && &checker == &world_;
         found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
@@ -472,7 +476,7 @@ class Planner {
           settings_.progress(line.str());
         }
         ++k;
-        if (k < n) variant[k] = 0;
+        if (k < n) variant[k] = pose_mode[k] = 0;
         continue;
       }
       // A group that finds no path with lookahead tries once without it (the paper's group, not a re-plan of
@@ -480,7 +484,8 @@ class Planner {
       // to 0, and both searches see the same connectivity. So backtrack: the nearest earlier group with a
       // variant left re-plans and the later ones start over. A first group that does not move has no other path.
       if (lookahead) {
-        variant[k] = kVariants / 2;
+        if (pose_mode[k] < 2) ++pose_mode[k];  // the later joints held at their goal, then at their start
+        else variant[k] = kVariants / 2;
         continue;
       }
       if (r.backtracks >= settings_.backtrack_budget) {
@@ -500,7 +505,7 @@ class Planner {
         return;
       }
       ++variant[back];
-      for (int j = back + 1; j < n; ++j) variant[j] = 0;
+      for (int j = back + 1; j < n; ++j) variant[j] = pose_mode[j] = 0;
       if (settings_.progress)
         settings_.progress("group " + std::to_string(k) + ": " + found.failure + "; backtracking to group " + std::to_string(back));
       k = back;
