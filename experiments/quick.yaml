@@ -1,4 +1,5 @@
-# The quick profile (make experiments): the shipped problems (the paper-groups variant aside),
+# The quick profile (make experiments): the shipped problems (the paper-groups variant aside) and two
+# MotionBenchMaker Baxter problems,
 # anthroplan against OMPL's RRTConnect and KPIECE1, two seeds, 10 s per run. A few minutes on 2 cores.
 format: anthroplan-sweep/1
 name: quick
@@ -12,6 +13,7 @@ problems:
   - data/problems/two_apertures.yaml
   - data/problems/box_reach.yaml
   - data/problems/human48_two_apertures.yaml
+  - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 2}
 planners: [cgroups, "ompl:RRTConnect", "ompl:KPIECE1"]
 settings:
   - {label: default, args: []}

@@ -341,6 +341,7 @@ class Planner {
     // With lookahead, what later groups' joints are assumed to do: 0 the straight start-goal line, 1 held at
     // their goal, 2 held at their start (each tried when the one before finds no path).
     std::vector<int> pose_mode(n, 0);
+    constexpr int kPoseModes = 3;
     const int kVariants = settings_.lookahead ? 8 : 4;
     int k = 0;
     while (k < n) {
@@ -484,7 +485,7 @@ class Planner {
       // to 0, and both searches see the same connectivity. So backtrack: the nearest earlier group with a
       // variant left re-plans and the later ones start over. A first group that does not move has no other path.
       if (lookahead) {
-        if (pose_mode[k] < 2) ++pose_mode[k];  // the later joints held at their goal, then at their start
+        if (pose_mode[k] < kPoseModes - 1) ++pose_mode[k];  // the later joints held at their goal, then at their start
         else variant[k] = kVariants / 2;
         continue;
       }
