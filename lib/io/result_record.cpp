@@ -169,6 +169,8 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("shortcuts").value(r.smoothing_shortcuts);
   j.key("evaluations").value(r.smoothing_evaluations);
   j.key("reverted_segments").value(r.smoothing_reverted);
+  j.key("optimizer_stop");
+  r.smoothing_stop.empty() ? j.null() : j.value(r.smoothing_stop);
   j.key("raw_metrics");
   if (r.smoothing == "none" || !solved) j.null();
   else {

@@ -83,6 +83,7 @@ struct PlanResult {
   PathMetrics raw_metrics;
   double time_smoothing_s = 0.0;
   int smoothing_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
+  std::string smoothing_stop;        ///< why the optimizer stopped (NLopt's return code), when it ran
 };
 
 /// "start_in_collision" or "goal_in_collision" (exact test) when the problem's start or goal collides, else

@@ -14,6 +14,7 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   r.smoothing_shortcuts = s.shortcuts;
   r.smoothing_evaluations = s.evaluations;
   r.smoothing_reverted = s.reverted_segments;
+  r.smoothing_stop = s.nlopt_result;
   const auto tc = std::chrono::steady_clock::now();
   const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
   r.time_certify_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();

@@ -34,7 +34,7 @@ struct SmoothingResult {
   double time_s = 0.0;
 };
 
-/// Smooths `trajectory` (certified by `certifier`, first and last points fixed). `limits`: per DOF [lo, hi].
+/// Smooths `trajectory` (certified by `certifier`, first and last points fixed), within the figure's joint limits.
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
                                   const SmoothingSettings& settings);
 

@@ -95,7 +95,7 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const char* field : {"\"format\":\"anthroplan-result/1\"", "\"status\":\"solved\"", "\"certified\":true",
                             "\"joint_names\":[\"base_x\",\"base_y\",\"base_yaw\"", "\"evaluation\":\"lazy\"",
-                            "\"smooth\":\"nlopt\"", "\"method\":\"nlopt\"", "\"raw_metrics\":{\"length_rad\":",
+                            "\"smooth\":\"nlopt\"", "\"method\":\"nlopt\"", "\"optimizer_stop\":", "\"raw_metrics\":{\"length_rad\":",
                             "\"certificate\":\"continuous\"", "\"smoothness\":", "\"duration_s\":", "\"reversals\":"})
     EXPECT_NE(record.find(field), std::string::npos) << field;
   const std::string bad = dir.path() + "/bad.json";
