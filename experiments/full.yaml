@@ -15,7 +15,7 @@ problems:
   - data/problems/human48_two_apertures.yaml
   - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 100}
   - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 100}
-planners: [cgroups, "ompl:RRTConnect", "ompl:PRM", "ompl:LazyPRM", "ompl:KPIECE1", "ompl:BiTRRT", "ompl:RRTstar"]
+planners: [cgroups, "ompl:RRTConnect", "ompl:PRM", "ompl:LazyPRM", "ompl:KPIECE1", "ompl:BiTRRT", "ompl:RRTstar", "ompl:QRRT"]
 settings:
   - {label: default, args: []}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]

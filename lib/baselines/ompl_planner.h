@@ -12,7 +12,11 @@
 
 namespace anthroplan {
 
-/// The OMPL planners anthroplan runs, by the names `--planner ompl:NAME` takes.
+/// The OMPL planners anthroplan runs, by the names `--planner ompl:NAME` takes. QRRT (OMPL's quotient-space
+/// RRT) takes the figure's grouping as its level sequence: one level per branch in planning order, each the
+/// DOFs of every group up to that branch's end, checking only the links those DOFs place.
+/// BiTRRT tries to connect its trees only within 10 motion-check segments (OMPL's fixed connection range):
+/// with MoveIt's check resolution that is 5% of the space's extent, which it rarely reaches with 40 DOFs.
 const std::vector<std::string>& ompl_planner_names();
 
 struct OmplSettings {
@@ -24,6 +28,8 @@ struct OmplSettings {
   /// longest_valid_segment_fraction).
   double motion_check_fraction = 0.005;
   double point_step = 0.05;            ///< the path is resampled so that no joint moves more between points
+  /// QRRT only: the grouping whose branches make its level sequence (the problem's groups file, if any, wins).
+  GroupingSettings grouping;
 };
 
 /// Plans `problem` in `world` with an OMPL planner. The result is a PlanResult like the Cspace-group

@@ -182,6 +182,7 @@ int plan_command(const std::vector<std::string>& args) {
       ompl.seed = settings.seed;
       ompl.certify_step = settings.certify_step;
       ompl.point_step = settings.playback_step;
+      ompl.grouping = settings.grouping;
       if (settings.progress) settings.progress("planning with OMPL " + ompl.planner);
       result = plan_with_ompl(problem, ompl, world);
     }

@@ -63,17 +63,11 @@ struct ParameterizedPath {
   }
 };
 
-std::vector<GroupSpec> named_groups(const Problem& problem) {
-  std::vector<std::pair<std::string, std::vector<std::string>>> named;
-  for (const auto& g : problem.groups) named.emplace_back(g.branch, g.joints);
-  return groups_from_names(*problem.figure, named);
-}
-
 class Planner {
  public:
   Planner(const Problem& problem, const PlannerSettings& settings, const CollisionWorld& world)
       : problem_(problem), figure_(*problem.figure), settings_(settings), world_(world), bound_(world_),
-        groups_(problem.groups.empty() ? derive_groups(figure_, settings.grouping) : named_groups(problem)) {
+        groups_(planning_groups(problem, settings.grouping)) {
     prepare_first_group_linkage();
   }
 
@@ -603,6 +597,13 @@ FirstGroupLinkage parse_first_group_linkage(const std::string& name) {
     if (name == first_group_linkage_name(l)) return l;
   throw std::invalid_argument("first-group linkage must be own_links, full_torso, upright_thickness or minimum_dimension, not '" +
                               name + "'");
+}
+
+std::vector<GroupSpec> planning_groups(const Problem& problem, const GroupingSettings& grouping) {
+  if (problem.groups.empty()) return derive_groups(*problem.figure, grouping);
+  std::vector<std::pair<std::string, std::vector<std::string>>> named;
+  for (const auto& g : problem.groups) named.emplace_back(g.branch, g.joints);
+  return groups_from_names(*problem.figure, named);
 }
 
 std::string endpoint_status(const Problem& problem, const CollisionWorld& world) {

@@ -86,6 +86,10 @@ struct PlanResult {
   std::string smoothing_stop;        ///< why the optimizer stopped (NLopt's return code), when it ran
 };
 
+/// The groups the planner plans, in order: the problem's groups file when it has one, else derived from the
+/// figure's tree with `grouping`.
+std::vector<GroupSpec> planning_groups(const Problem& problem, const GroupingSettings& grouping);
+
 /// "start_in_collision" or "goal_in_collision" (exact test) when the problem's start or goal collides, else
 /// "no_path": where every planner's result begins.
 std::string endpoint_status(const Problem& problem, const CollisionWorld& world);

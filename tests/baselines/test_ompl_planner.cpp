@@ -36,6 +36,25 @@ TEST(OmplPlanner, EveryNamedPlannerRunsAndReportsACertifiedSuccessOrANamedFailur
   EXPECT_GE(solved, 3);  // the simple problem is within reach of most of them in 2 s
 }
 
+// QRRT's levels are the grouping's branches; whatever the group size, the levels cover every DOF and the
+// whole-figure level certifies what it returns (0.1 s on human_simple: the 5 s limit is slack).
+TEST(OmplPlanner, QrrtPlansOnTheGroupingsLevelsForEveryGroupSize) {
+  const Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  for (int joints : {1, 2, 3}) {
+    SCOPED_TRACE(joints);
+    OmplSettings s;
+    s.planner = "QRRT";
+    s.time_limit_s = 5.0;
+    s.grouping.joints_per_group = joints;
+    const PlanResult r = plan_with_ompl(p, s, world);
+    ASSERT_EQ(r.status, "solved") << r.failure_reason;
+    EXPECT_TRUE(r.certified);
+    EXPECT_LE((r.trajectory.front() - p.start).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LE((r.trajectory.back() - p.goal).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
 TEST(OmplPlanner, UnknownPlannerAndInvalidStartAreReported) {
   Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
