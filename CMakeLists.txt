@@ -22,6 +22,8 @@ find_package(benchmark REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(ompl REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # core: shared vocabulary (poses, errors, rng). Header-mostly.
 add_library(anthroplan_core lib/core/error.cpp)
@@ -39,7 +41,7 @@ target_link_libraries(anthroplan_model PUBLIC anthroplan_geometry PRIVATE PkgCon
 # collision: the collision world; exact and fast queries, clearance (the only place that includes Embree).
 add_library(anthroplan_collision lib/collision/collision_world.cpp lib/collision/sphere_cover.cpp
   lib/collision/environment_geometry.cpp
-  lib/collision/motion_bound.cpp lib/collision/path_certificate.cpp)
+  lib/collision/motion_bound.cpp lib/collision/path_certificate.cpp lib/collision/ray_caster.cpp)
 target_link_libraries(anthroplan_collision PUBLIC anthroplan_model PRIVATE embree Threads::Threads)
 
 # scene: environments, planning-scene / request / problem YAML.
@@ -71,11 +73,13 @@ target_include_directories(anthroplan_baselines SYSTEM PRIVATE ${OMPL_INCLUDE_DI
 target_link_libraries(anthroplan_baselines PUBLIC anthroplan_smoothing PRIVATE $CACHE{OMPL_LIBRARIES})
 
 # io: result records.
-add_library(anthroplan_io lib/io/result_record.cpp)
-target_link_libraries(anthroplan_io PUBLIC anthroplan_smoothing)
+add_library(anthroplan_io lib/io/result_record.cpp lib/io/recorded_plan.cpp lib/io/gltf_export.cpp lib/io/render.cpp)
+target_link_libraries(anthroplan_io PUBLIC anthroplan_smoothing PRIVATE yaml-cpp TinyGLTF::TinyGLTF PkgConfig::STB
+                      Threads::Threads)
 
 # cli: the anthroplan command.
-add_executable(anthroplan lib/cli/main.cpp lib/cli/problem_options.cpp lib/cli/check_command.cpp lib/cli/plan_command.cpp)
+add_executable(anthroplan lib/cli/main.cpp lib/cli/problem_options.cpp lib/cli/check_command.cpp lib/cli/plan_command.cpp
+  lib/cli/motion_commands.cpp)
 target_link_libraries(anthroplan PRIVATE anthroplan_io anthroplan_baselines)
 
 # The MotionBenchMaker problems ship as one archive; unpacked into the build tree for tests and benchmarks.

@@ -18,7 +18,7 @@ anthroplan_test(test_geometry SOURCES geometry/test_shape.cpp geometry/test_mesh
   LIBS anthroplan_geometry)
 anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.cpp LIBS anthroplan_model)
 anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collision/test_fast_vs_exact.cpp
-  collision/test_motion_bound.cpp
+  collision/test_motion_bound.cpp collision/test_ray_caster.cpp
   LIBS anthroplan_scene)
 anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
 anthroplan_test(test_cspace SOURCES cspace/test_group_search.cpp LIBS anthroplan_cspace)
@@ -26,6 +26,10 @@ anthroplan_test(test_planner SOURCES planner/test_planner.cpp LIBS anthroplan_io
 anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)
 anthroplan_test(test_smoothing SOURCES smoothing/test_smoothing.cpp LIBS anthroplan_smoothing)
+anthroplan_test(test_io SOURCES io/test_render.cpp LIBS anthroplan_io)
+# export and render end to end; the .glb read back by an independent reader (Python, the glTF spec).
+add_test(NAME IO.ExportAndRenderEndToEnd
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/io/test_motion_outputs.py $<TARGET_FILE:anthroplan>)
 anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anthroplan_baselines)
 # The experiment runner end to end (Debian's python3 with python3-yaml).
 add_test(NAME Experiments.SweepRecordsResumesAndTabulates

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/check_command.h"
+#include "cli/motion_commands.h"
 #include "cli/plan_command.h"
 
 namespace {
@@ -15,7 +16,9 @@ void usage(std::ostream& out) {
          "  check PROBLEM.yaml                      is the problem's start and goal valid?\n"
          "  check --urdf U [--srdf S] --scene SCENE.yaml --request REQUEST.yaml\n"
          "                                          the same for a published problem set\n"
-         "  plan PROBLEM.yaml -o RESULT.json        plan with the Cspace-group planner, write the result record\n\n"
+         "  plan PROBLEM.yaml -o RESULT.json        plan with the Cspace-group planner, write the result record\n"
+         "  render RESULT.json -o FILM.png          a filmstrip of the motion in its scene (ray-traced)\n"
+         "  export RESULT.json --gltf OUT.glb       the motion as an animated glTF 2.0 binary\n\n"
          "Run 'anthroplan <command> --help' for a command's options.\n"
          "Exit status: 0 success, 1 a negative answer (invalid start/goal), 2 bad input.\n";
 }
@@ -35,6 +38,8 @@ int main(int argc, char** argv) {
   }
   if (command == "check") return anthroplan::cli::check_command(args);
   if (command == "plan") return anthroplan::cli::plan_command(args);
+  if (command == "render") return anthroplan::cli::render_command(args);
+  if (command == "export") return anthroplan::cli::export_command(args);
   std::cerr << "anthroplan: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 2;

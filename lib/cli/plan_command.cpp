@@ -51,25 +51,6 @@ const char* kHelp =
     "  --package-path DIR         where package:// meshes are looked up (repeatable)\n"
     "  --quiet                    no progress lines\n";
 
-int to_int(const std::string& opt, const std::string& v) {
-  size_t pos = 0;
-  int x = 0;
-  try {
-    x = std::stoi(v, &pos);
-  } catch (const std::exception&) {
-    pos = 0;
-  }
-  if (pos != v.size() || v.empty()) throw std::invalid_argument(opt + " expects an integer, got '" + v + "'");
-  return x;
-}
-
-double to_double(const std::string& opt, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw std::invalid_argument(opt + " expects a number, got '" + v + "'");
-  return x;
-}
-
 }  // namespace
 
 namespace {
@@ -99,14 +80,14 @@ int plan_command(const std::vector<std::string>& args) {
       };
       if (a == "-o" || a == "--output") output = value();
       else if (a == "--joints-per-group") {
-        settings.grouping.joints_per_group = to_int(a, value());
+        settings.grouping.joints_per_group = option_int(a, value());
         if (settings.grouping.joints_per_group < 1 || settings.grouping.joints_per_group > 3)
           throw std::invalid_argument("--joints-per-group must be 1, 2 or 3");
       } else if (a == "--resolution") {
-        settings.resolution = to_int(a, value());
+        settings.resolution = option_int(a, value());
         if (settings.resolution < 2 || settings.resolution > 512) throw std::invalid_argument("--resolution must be in 2..512");
       } else if (a == "--clearance") {
-        settings.search.clearance_cells = to_int(a, value());
+        settings.search.clearance_cells = option_int(a, value());
         if (settings.search.clearance_cells < 0) throw std::invalid_argument("--clearance must be >= 0");
       } else if (a == "--parameter") {
         const std::string v = value();
@@ -134,13 +115,13 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--lookahead") settings.lookahead = on_off(a, value());
       else if (a == "--repair") settings.repair = on_off(a, value());
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
-      else if (a == "--backtracks") settings.backtrack_budget = to_int(a, value());
+      else if (a == "--backtracks") settings.backtrack_budget = option_int(a, value());
       else if (a == "--certify-step") {
-        settings.certify_step = to_double(a, value());
+        settings.certify_step = option_double(a, value());
         if (!(settings.certify_step > 0)) throw std::invalid_argument("--certify-step must be positive");
-      } else if (a == "--threads") settings.search.threads = to_int(a, value());
-      else if (a == "--time-limit") settings.time_limit_s = to_double(a, value());
-      else if (a == "--seed") settings.seed = static_cast<uint64_t>(to_int(a, value()));
+      } else if (a == "--threads") settings.search.threads = option_int(a, value());
+      else if (a == "--time-limit") settings.time_limit_s = option_double(a, value());
+      else if (a == "--seed") settings.seed = static_cast<uint64_t>(option_int(a, value()));
       else if (a == "--planner") {
         planner = value();
         bool known = planner == "cgroups";
@@ -161,7 +142,7 @@ int plan_command(const std::vector<std::string>& args) {
           throw std::invalid_argument("--smoothing-algorithm expects gradient or derivative_free, not '" + v + "'");
         smoothing.algorithm = v == "gradient" ? SmoothingSettings::Algorithm::gradient : SmoothingSettings::Algorithm::derivative_free;
       } else if (a == "--safety-distance") {
-        smoothing.safety_distance_m = to_double(a, value());
+        smoothing.safety_distance_m = option_double(a, value());
         if (!(smoothing.safety_distance_m >= 0)) throw std::invalid_argument("--safety-distance must be >= 0");
       } else if (a == "--quiet") quiet = true;
       else throw std::invalid_argument("unknown option '" + a + "'");

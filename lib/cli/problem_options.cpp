@@ -1,5 +1,6 @@
 #include "cli/problem_options.h"
 
+#include <cmath>
 #include <iostream>
 #include <stdexcept>
 
@@ -40,6 +41,25 @@ Problem ProblemOptions::load() const {
   fs.srdf_path = srdf;
   fs.package_paths = package_paths;
   return assemble_problem(fs, scene, request);
+}
+
+int option_int(const std::string& opt, const std::string& v) {
+  size_t pos = 0;
+  int x = 0;
+  try {
+    x = std::stoi(v, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (pos != v.size() || v.empty()) throw std::invalid_argument(opt + " expects an integer, got '" + v + "'");
+  return x;
+}
+
+double option_double(const std::string& opt, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(x)) throw std::invalid_argument(opt + " expects a number, got '" + v + "'");
+  return x;
 }
 
 int run_command(const char* name, const char* help, const std::vector<std::string>& args,

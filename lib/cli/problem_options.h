@@ -23,6 +23,10 @@ struct ProblemOptions {
   Problem load() const;
 };
 
+/// An option's value as an integer or a finite number. @throws std::invalid_argument naming `option` otherwise.
+int option_int(const std::string& option, const std::string& value);
+double option_double(const std::string& option, const std::string& value);
+
 /// Runs a command's body: prints `help` and returns 0 for -h/--help; turns bad input (InputError,
 /// std::invalid_argument) and other failures into a message "anthroplan NAME: ..." and exit code 2.
 int run_command(const char* name, const char* help, const std::vector<std::string>& args,

@@ -203,6 +203,17 @@ TriangleMesh circumscribing_polyhedron(const Shape& shape) {
   return {};
 }
 
+TriangleMesh surface_mesh(const std::vector<PlacedShape>& shapes) {
+  TriangleMesh out;
+  for (const PlacedShape& s : shapes) {
+    const TriangleMesh m = circumscribing_polyhedron(s.shape).transformed(s.X_FS);
+    const int base = static_cast<int>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), m.vertices.begin(), m.vertices.end());
+    for (const auto& t : m.triangles) out.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  return out;
+}
+
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);

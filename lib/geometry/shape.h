@@ -62,6 +62,10 @@ struct PlacedShape {
 /// (cylinder) or 2% (sphere).
 TriangleMesh circumscribing_polyhedron(const Shape& shape);
 
+/// The shapes' circumscribing polyhedra placed in their common frame F, as one mesh: what pictures and
+/// exported scenes show of a link or an obstacle.
+TriangleMesh surface_mesh(const std::vector<PlacedShape>& shapes);
+
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, 5.1.5). O(1).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

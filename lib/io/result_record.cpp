@@ -184,12 +184,13 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   for (const auto& n : f.dof_names()) j.value(n);
   j.end_array();
   j.key("points").begin_array();
+  const std::vector<double> time = timestamps_at_velocity_limits(f, r.trajectory);
   for (size_t i = 0; i < r.trajectory.size(); ++i) {
     j.begin_object();
     j.key("positions").begin_array();
     for (int d = 0; d < f.dof_count(); ++d) j.value(r.trajectory[i][d]);
     j.end_array();
-    j.key("time_from_start").value(static_cast<double>(i));
+    j.key("time_from_start").value(time[i]);
     j.end_object();
   }
   j.end_array();

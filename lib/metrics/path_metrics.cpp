@@ -27,6 +27,15 @@ std::vector<int> end_effectors(const CollisionWorld& world) {
 
 }  // namespace
 
+std::vector<double> timestamps_at_velocity_limits(const Figure& f, const std::vector<Eigen::VectorXd>& trajectory) {
+  Eigen::VectorXd inv_v(f.dof_count());
+  for (int d = 0; d < f.dof_count(); ++d) inv_v[d] = 1.0 / f.velocity_limit(d);
+  std::vector<double> time(trajectory.size(), 0.0);
+  for (size_t i = 1; i < trajectory.size(); ++i)
+    time[i] = time[i - 1] + (trajectory[i] - trajectory[i - 1]).cwiseAbs().cwiseProduct(inv_v).maxCoeff();
+  return time;
+}
+
 PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory) {
   PathMetrics m;
   const Figure& f = world.figure();
@@ -50,12 +59,7 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
     if (i > 0) m.length_rad += (trajectory[i] - trajectory[i - 1]).norm();
   }
   m.mean_clearance_m = n ? clearance_sum / n : 0.0;
-  // Timing at the velocity limits.
-  Eigen::VectorXd inv_v(f.dof_count());
-  for (int d = 0; d < f.dof_count(); ++d) inv_v[d] = 1.0 / f.velocity_limit(d);
-  std::vector<double> time(n, 0.0);
-  for (int i = 1; i < n; ++i)
-    time[i] = time[i - 1] + (trajectory[i] - trajectory[i - 1]).cwiseAbs().cwiseProduct(inv_v).maxCoeff();
+  const std::vector<double> time = timestamps_at_velocity_limits(f, trajectory);
   m.duration_s = n ? time.back() : 0.0;
   // Uniform-time samples of the piecewise-linear motion.
   if (n >= 2 && m.duration_s > 0) {

@@ -26,6 +26,10 @@ struct PathMetrics {
   static constexpr int kUniformSamples = 200;
 };
 
+/// The time (s) at which each point is reached when every segment runs at the speed of its slowest joint
+/// against that joint's velocity limit (Figure::velocity_limit); 0 at the first point. Non-decreasing.
+std::vector<double> timestamps_at_velocity_limits(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory);
+
 /// Measures `trajectory` (at least one point). Clearance uses CollisionWorld::clearance at every point.
 PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory);
 
