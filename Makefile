@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: setup build demo test bench experiments clean
+.PHONY: setup build viewer demo test bench experiments clean
 PROFILE ?= quick
 
 setup:
@@ -15,11 +15,16 @@ $(BUILD)/CMakeCache.txt: | setup
 build: setup $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
 
+# The web viewer (viewer/): three.js from npm, bundled into one page, $(BUILD)/viewer/index.html.
+viewer: setup
+	cd viewer && npm ci --no-audit --no-fund --loglevel=error
+	node viewer/build.mjs $(BUILD)/viewer
+
 # The main job: checks every shipped problem and the MotionBenchMaker sets, plans and smooths every shipped problem.
-demo: build
+demo: build viewer
 	bash scripts/demo.sh $(BUILD)
 
-test: build
+test: build viewer
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
 bench: build

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # The main job (make demo): checks every shipped problem and the 1,200 MotionBenchMaker Baxter problems with
 # `anthroplan check`, plans every shipped problem (the paper's two scenes among them) with `anthroplan plan`,
-# and writes what it found to out/demo/ (check reports, result records in plans/, a summary in
-# out/demo/summary.md). Progress on a terminal; quiet when piped. A plan that fails is reported, not fatal:
+# and writes what it found to out/demo/ (check reports, result records in plans/, a filmstrip and an
+# animated glTF of every plan in pictures/, a summary in out/demo/summary.md). Progress on a terminal; quiet when piped. A plan that fails is reported, not fatal:
 # the summary says which problems the planner does not solve yet.
 set -euo pipefail
 build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
 bin="$build/anthroplan"
 out="$root/out/demo"
-rm -rf "$out.tmp" && mkdir -p "$out.tmp/problems" "$out.tmp/mbm" "$out.tmp/plans"
+rm -rf "$out.tmp" && mkdir -p "$out.tmp/problems" "$out.tmp/mbm" "$out.tmp/plans" "$out.tmp/pictures"
 tty=false; [ -t 1 ] && tty=true
 
 summary="$out.tmp/summary.md"
@@ -72,6 +72,24 @@ PY
     echo "| $name | error (exit $rc) | | | | | | | | |" >> "$summary"
     bad=$((bad + 1))
   fi
+done
+
+{
+  echo
+  echo "## Pictures (anthroplan render, anthroplan export): pictures/"
+  echo
+  echo "A filmstrip of six evenly spaced moments and an animated glTF 2.0 binary of every solved plan; the"
+  echo "viewer (viewer/, \`make viewer\`) plays the .glb files."
+  echo
+} >> "$summary"
+for plan in "$out.tmp"/plans/*.json; do
+  name=$(basename "$plan" .json)
+  grep -q '"status":"solved"' "$plan" || continue
+  $tty && echo "picturing $name"
+  "$bin" render "$plan" -o "$out.tmp/pictures/$name.png" --frames 6 --size 360x360
+  "$bin" export "$plan" --gltf "$out.tmp/pictures/$name.glb" > /dev/null
+  echo "![$name](pictures/$name.png)" >> "$summary"
+  echo >> "$summary"
 done
 
 mbm="$build/mbm/problems"

@@ -30,6 +30,9 @@ anthroplan_test(test_io SOURCES io/test_render.cpp LIBS anthroplan_io)
 # export and render end to end; the .glb read back by an independent reader (Python, the glTF spec).
 add_test(NAME IO.ExportAndRenderEndToEnd
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/io/test_motion_outputs.py $<TARGET_FILE:anthroplan>)
+# The web viewer in headless Chromium (make viewer builds the page; Debian's chromium, puppeteer-core from npm).
+add_test(NAME Viewer.HeadlessChromiumPlaysAnExportedPlan
+  COMMAND node ${CMAKE_SOURCE_DIR}/viewer/test/viewer_test.mjs ${CMAKE_BINARY_DIR}/viewer/index.html $<TARGET_FILE:anthroplan>)
 anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anthroplan_baselines)
 # The experiment runner end to end (Debian's python3 with python3-yaml).
 add_test(NAME Experiments.SweepRecordsResumesAndTabulates
