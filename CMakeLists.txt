@@ -73,7 +73,8 @@ target_include_directories(anthroplan_baselines SYSTEM PRIVATE ${OMPL_INCLUDE_DI
 target_link_libraries(anthroplan_baselines PUBLIC anthroplan_smoothing PRIVATE $CACHE{OMPL_LIBRARIES})
 
 # io: result records.
-add_library(anthroplan_io lib/io/result_record.cpp lib/io/recorded_plan.cpp lib/io/gltf_export.cpp lib/io/render.cpp)
+add_library(anthroplan_io lib/io/result_record.cpp lib/io/recorded_plan.cpp lib/io/gltf_export.cpp lib/io/render.cpp
+  lib/io/cspace_dump.cpp)
 target_link_libraries(anthroplan_io PUBLIC anthroplan_smoothing PRIVATE yaml-cpp TinyGLTF::TinyGLTF PkgConfig::STB
                       Threads::Threads)
 

@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "cli/problem_options.h"
 #include "core/error.h"
 #include "baselines/ompl_planner.h"
+#include "io/cspace_dump.h"
 #include "io/result_record.h"
 #include "smoothing/smooth_plan.h"
 #include "planner/planner.h"
@@ -49,6 +51,9 @@ const char* kHelp =
     "  --seed N                   seeds the local repair, the smoothing and OMPL (default 1; same seed, same\n"
     "                             result)\n"
     "  --package-path DIR         where package:// meshes are looked up (repeatable)\n"
+    "  --dump-cspace DIR          write each group's Cspace as searched (forbidden cells, regions, region graph,\n"
+    "                             path) to DIR/group_KK.json (io/cspace_dump.h); analysis/cspace_pictures.py\n"
+    "                             draws them\n"
     "  --quiet                    no progress lines\n";
 
 }  // namespace
@@ -68,6 +73,7 @@ int plan_command(const std::vector<std::string>& args) {
     PlannerSettings settings;
     SmoothingSettings smoothing;
     std::string planner = "cgroups";
+    std::string dump_dir;          // --dump-cspace
     bool ompl_simplifier = false;  // --smooth ompl: OMPL's PathSimplifier, the baseline for ours
     std::string output;
     bool quiet = false;
@@ -144,7 +150,8 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--safety-distance") {
         smoothing.safety_distance_m = option_double(a, value());
         if (!(smoothing.safety_distance_m >= 0)) throw std::invalid_argument("--safety-distance must be >= 0");
-      } else if (a == "--quiet") quiet = true;
+      } else if (a == "--dump-cspace") dump_dir = value();
+      else if (a == "--quiet") quiet = true;
       else throw std::invalid_argument("unknown option '" + a + "'");
     }
     po.validate();
@@ -152,6 +159,16 @@ int plan_command(const std::vector<std::string>& args) {
     const Problem problem = po.load();
     for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
     if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
+    if (!dump_dir.empty()) {
+      if (planner != "cgroups") throw std::invalid_argument("--dump-cspace is for the Cspace-group planner (cgroups)");
+      namespace fs = std::filesystem;
+      fs::create_directories(dump_dir);
+      for (const auto& e : fs::directory_iterator(dump_dir))  // a previous plan's groups are not this one's
+        if (e.path().filename().string().rfind("group_", 0) == 0 && e.path().extension() == ".json") fs::remove(e.path());
+      settings.on_group_search = [&dump_dir, &problem](const GroupSnapshot& snap) {
+        write_cspace_dump(dump_dir, *problem.figure, snap);
+      };
+    }
     const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
     PlanResult result;
     if (planner == "cgroups") {

@@ -312,6 +312,13 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       for (int64_t k = 0; k < grid.cell_count(); ++k) ok[k] = admissible(k);
       const Regions regions = decompose(grid, [&](int64_t k) { return ok[k] != 0; });
       result.regions = regions.count;
+      if (settings.keep_decomposition) {
+        result.region_of_cell = regions.of_cell;
+        result.region_graph.clear();
+        for (int a = 0; a < regions.count; ++a)
+          for (int b : regions.adjacent[a])
+            if (a < b) result.region_graph.emplace_back(a, b);
+      }
       const int rs = regions.of_cell[s], rg = regions.of_cell[g];
       const std::vector<int> seq = region_astar(regions, rs, rg);
       if (!seq.empty()) {

@@ -23,6 +23,8 @@ struct GroupSearchSettings {
   /// (cell search only; region search always classifies every cell). Both give the same path.
   enum class Evaluation { eager, lazy } evaluation = Evaluation::eager;
   int threads = 0;  ///< for eager classification; 0: all cores
+  /// Keep the region decomposition in the result (region_of_cell, region_graph), for pictures.
+  bool keep_decomposition = false;
 };
 
 struct GroupSearchResult {
@@ -33,6 +35,10 @@ struct GroupSearchResult {
   std::vector<int> region_sequence;       ///< regions the path passes through, in order
   std::string failure;                    ///< why, when not found
   double classify_s = 0.0;                ///< eager classification and distance transform (s)
+  /// With keep_decomposition, the last decomposition searched (region search only): each cell's region
+  /// (-1: not admissible at the clearance used) and the region graph's edges (a < b).
+  std::vector<int> region_of_cell;
+  std::vector<std::pair<int, int>> region_graph;
 };
 
 /// Plans from `start` to `goal` (Cspace points, inside the grid) in `grid`, classifying cells with

@@ -424,10 +424,22 @@ class Planner {
         found.found = true;
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
-      } else if (!(lookahead && pose_mode[k] == 0 && g.has_parameter && assumed_path(k, from, to, forbidden, found))) {
+      } else if (lookahead && pose_mode[k] == 0 && g.has_parameter && assumed_path(k, from, to, forbidden, found)) {
+        // The straight line was free: no grid searched. A picture still wants the group's Cspace, so with
+        // a snapshot observer the grid is classified for it (after the timing that counts).
+        if (settings_.on_group_search) {
+          CspaceGrid picture(axes_of(g));
+          picture.classify_all(forbidden, s.threads);
+          settings_.on_group_search(GroupSnapshot{k, &g, &picture, &found, lookahead, "straight_line"});
+        }
+      } else {
         // (The motion bound is of the planning world: not for a linkage's own world.)
         const bool blocks = settings_.block_classification && &checker == &world_;
+        s.keep_decomposition = static_cast<bool>(settings_.on_group_search);
         found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
+        if (settings_.on_group_search)
+          settings_.on_group_search(GroupSnapshot{k, &g, &grid, &found, lookahead,
+                                                  s.search == GroupSearchSettings::Search::regions ? "regions" : "cells"});
       }
       // Eager classification is the Cspace time; the rest (searches, lazy cells, the lookahead check) search.
       r.time_cspace_s += found.classify_s;

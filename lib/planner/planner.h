@@ -27,6 +27,18 @@ const char* first_group_linkage_name(FirstGroupLinkage l);
 /// @throws std::invalid_argument for another name.
 FirstGroupLinkage parse_first_group_linkage(const std::string& name);
 
+/// One group's Cspace as the planner searched it: what `--dump-cspace` writes (io/cspace_dump.h).
+struct GroupSnapshot {
+  int group = 0;
+  const GroupSpec* spec = nullptr;
+  const CspaceGrid* grid = nullptr;
+  const GroupSearchResult* result = nullptr;
+  bool lookahead = false;
+  /// How the path was found: "regions" or "cells" (a search of the grid), or "straight_line" (the
+  /// lookahead's straight-line guess was free; the grid was classified for the snapshot only).
+  const char* method = "regions";
+};
+
 struct PlannerSettings {
   GroupingSettings grouping;
   FirstGroupLinkage first_group_linkage = FirstGroupLinkage::own_links;
@@ -49,6 +61,9 @@ struct PlannerSettings {
   uint64_t seed = 1;                 ///< seeds the local repair sampler: same seed, same result
   /// Called with one line per planned group (and per backtrack); may be empty.
   std::function<void(const std::string&)> progress;
+  /// Called after every search of a group's Cspace (a group searched again, after backtracking or with
+  /// another guess, calls it again); may be empty. With it, searches keep their region decomposition.
+  std::function<void(const GroupSnapshot&)> on_group_search;
 };
 
 struct GroupOutcome {
