@@ -46,8 +46,8 @@ Camera look_at(const Vec3& centre, double radius, const Vec3& towards_eye, doubl
 
 double entry(const Camera& c, const Vec3& dir);
 
-/// Frames the box the figure sweeps over `poses`: of eight directions around it (from the front-right first,
-/// all from above), the one from which the most of the figure's surface is seen unoccluded (sampled vertices
+/// Frames the box the figure sweeps over `poses`: of sixteen directions around it (eight azimuths from the
+/// front-right first, from about 29 degrees above, then from about 58), the one from which the most of the figure's surface is seen unoccluded (sampled vertices
 /// at the first, middle and last pose), so that a shelf in front does not hide the figure.
 Camera frame_motion(const Figure& f, const std::vector<TriangleMesh>& links, const std::vector<TriangleMesh>& obstacles,
                     const std::vector<Eigen::VectorXd>& poses, double aspect) {
@@ -68,14 +68,15 @@ Camera frame_motion(const Figure& f, const std::vector<TriangleMesh>& links, con
   front = front.norm() > 1e-6 ? front.normalized() : Vec3::UnitX();
   const Vec3 right = front.cross(Vec3::UnitZ());
   std::vector<Camera> candidates;
-  for (double degrees : {35.0, -35.0, 80.0, -80.0, 125.0, -125.0, 0.0, 180.0}) {
-    const double a = degrees * M_PI / 180.0;
-    const Vec3 horizontal = std::cos(a) * front + std::sin(a) * right;
-    candidates.push_back(look_at(centre, radius, (horizontal + 0.55 * Vec3::UnitZ()).normalized(), aspect));
-  }
-  // Visibility samples: every k-th vertex of every link, at three moments.
+  for (double elevation : {0.55, 1.6})  // rise over run: about 29 degrees, then 58 (over walls)
+    for (double degrees : {35.0, -35.0, 80.0, -80.0, 125.0, -125.0, 0.0, 180.0}) {
+      const double a = degrees * M_PI / 180.0;
+      const Vec3 horizontal = std::cos(a) * front + std::sin(a) * right;
+      candidates.push_back(look_at(centre, radius, (horizontal + elevation * Vec3::UnitZ()).normalized(), aspect));
+    }
+  // Visibility samples: every 7th vertex of every link, at five moments.
   std::vector<int> counts(candidates.size(), 0);
-  for (size_t m : {size_t(0), poses.size() / 2, poses.size() - 1}) {
+  for (size_t m : {size_t(0), poses.size() / 4, poses.size() / 2, 3 * poses.size() / 4, poses.size() - 1}) {
     forward_kinematics(f, poses[m], state);
     std::vector<TriangleMesh> items;
     std::vector<Vec3> samples;
