@@ -31,10 +31,13 @@ bench: build
 	$(BUILD)/bench/anthroplan_bench --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 	$(BUILD)/bench/anthroplan_planner_bench
 
-# A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; then its table.
+# A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; then its table,
+# its OMPL benchmark logs (ompl_logs/, for Planner Arena) and its success plot (success.png, success.pdf).
 experiments: build
 	/usr/bin/python3 experiments/run_sweep.py experiments/$(PROFILE).yaml --anthroplan $(BUILD)/anthroplan
 	/usr/bin/python3 analysis/sweep_table.py out/experiments/$(PROFILE)/records.jsonl -o out/experiments/$(PROFILE)/table.md
+	/usr/bin/python3 experiments/ompl_benchmark_logs.py out/experiments/$(PROFILE)/records.jsonl --sweep experiments/$(PROFILE).yaml -o out/experiments/$(PROFILE)/ompl_logs
+	/usr/bin/python3 analysis/success_plot.py out/experiments/$(PROFILE)/records.jsonl --title "$(PROFILE) sweep" -o out/experiments/$(PROFILE)/success.png
 	@echo "table: out/experiments/$(PROFILE)/table.md"
 
 clean:

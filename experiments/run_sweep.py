@@ -12,10 +12,14 @@ The sweep file (format anthroplan-sweep/1):
     problems:                   # problem files (relative to the repository root), or published parts
       - data/problems/human_simple.yaml
       - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 3}   # MotionBenchMaker problems 1..3
+      - {generated: data/generated/human_shelves-medium}       # every NNNN.yaml there, sorted
     planners: [cgroups, ompl:RRTConnect]
     settings:                   # optional: labelled extra arguments (ablations); default one empty set
       - {label: default, args: []}
     seeds: [1, 2]
+
+A `generated` entry names a directory written by experiments/generate_problems.py: its problems are
+labelled FAMILY-DIFFICULTY/NNNN (from its index.yaml). Any other key in a problem entry is an error.
 
 Each run's result record (FORMATS.md) goes to DIR/runs/RUN.json and, with the run's identity (`run`:
 problem, planner, setting, seed), as one line of DIR/records.jsonl. Runs already in records.jsonl are
@@ -69,14 +73,43 @@ def load_sweep(path):
 
 
 def expand_problems(sweep, build_dir):
-    """Each problem as (label, arguments of `anthroplan plan` that name it)."""
+    """Each problem as (label, arguments of `anthroplan plan` that name it).
+
+    An entry is a problem file (label: its name), {mbm: SET, first: N} (labels SET/NNNN), or
+    {generated: DIR}: every NNNN.yaml in a directory that experiments/generate_problems.py wrote, sorted
+    (labels FAMILY-DIFFICULTY/NNNN, from the directory's index.yaml).
+    """
     out = []
     for p in sweep["problems"]:
+        if isinstance(p, dict) and set(p) - {"mbm", "first", "generated"}:
+            unknown = ", ".join(sorted(str(k) for k in set(p) - {"mbm", "first", "generated"}))
+            raise SweepError(f"problem {p!r}: unknown key(s) {unknown} (expected {{mbm: SET, first: N}} or "
+                             f"{{generated: DIR}})")
         if isinstance(p, str):
             path = os.path.join(ROOT, p)
             if not os.path.isfile(path):
                 raise SweepError(f"problem {p}: no such file")
             out.append((os.path.splitext(os.path.basename(p))[0], [path]))
+        elif isinstance(p, dict) and set(p) == {"generated"}:
+            directory = os.path.join(ROOT, str(p["generated"]))
+            index_path = os.path.join(directory, "index.yaml")
+            if not os.path.isdir(directory):
+                raise SweepError(f"generated problems {p['generated']}: no directory {directory}")
+            try:
+                with open(index_path) as f:
+                    index = yaml.safe_load(f)
+                set_name = f"{index['family']}-{index['difficulty']}"
+            except (OSError, yaml.YAMLError, TypeError, KeyError) as e:
+                raise SweepError(f"generated problems {p['generated']}: no readable index.yaml with family and "
+                                 f"difficulty ({e}); is it a directory written by generate_problems.py?")
+            files = sorted(f for f in os.listdir(directory)
+                           if len(f) == 9 and f[:4].isdigit() and f.endswith(".yaml"))
+            if not files:
+                raise SweepError(f"generated problems {p['generated']}: no NNNN.yaml in {directory}")
+            for f in files:
+                out.append((f"{set_name}/{f[:4]}", [os.path.join(directory, f)]))
+        elif isinstance(p, dict) and "generated" in p:
+            raise SweepError(f"problem {p!r}: {{generated: DIR}} takes no other key")
         elif isinstance(p, dict) and set(p) <= {"mbm", "first"} and "mbm" in p:
             directory = os.path.join(build_dir, "mbm", "problems", p["mbm"])
             if not os.path.isdir(directory):
@@ -88,7 +121,7 @@ def expand_problems(sweep, build_dir):
                                                     "--scene", os.path.join(directory, f"scene{n:04d}.yaml"),
                                                     "--request", os.path.join(directory, f"request{n:04d}.yaml")]))
         else:
-            raise SweepError(f"problem {p!r}: expected a path or {{mbm: SET, first: N}}")
+            raise SweepError(f"problem {p!r}: expected a path, {{mbm: SET, first: N}} or {{generated: DIR}}")
     return out
 
 
@@ -110,16 +143,24 @@ def expand_runs(sweep, build_dir):
 
 
 def done_ids(records_path):
-    ids = set()
+    """Ids of the runs recorded in records_path. A line cut short by a crash of the runner itself is dropped
+    from the file (rewritten atomically), so that the records stay valid JSONL; that run is redone."""
+    ids, kept, cut = set(), [], False
     if os.path.exists(records_path):
         with open(records_path) as f:
             for line in f:
-                line = line.strip()
-                if line:
-                    try:
-                        ids.add(json.loads(line)["run"]["id"])
-                    except (ValueError, KeyError):
-                        pass  # a line cut short by a crash of the runner itself: that run is redone
+                if not line.strip():
+                    continue
+                try:
+                    ids.add(json.loads(line)["run"]["id"])
+                    kept.append(line if line.endswith("\n") else line + "\n")
+                except (ValueError, KeyError, TypeError):
+                    cut = True
+    if cut:
+        tmp = records_path + ".tmp"
+        with open(tmp, "w") as f:
+            f.writelines(kept)
+        os.replace(tmp, records_path)
     return ids
 
 
@@ -157,6 +198,10 @@ def main():
     ap.add_argument("--anthroplan", default=os.path.join(ROOT, "build", "anthroplan"))
     ap.add_argument("--quiet", action="store_true")
     a = ap.parse_args()
+    # Runs start in the repository root: paths given relative to here must not change meaning there.
+    a.anthroplan = os.path.abspath(a.anthroplan)
+    if a.out:
+        a.out = os.path.abspath(a.out)
     try:
         sweep = load_sweep(a.sweep)
         runs = expand_runs(sweep, os.path.dirname(a.anthroplan))

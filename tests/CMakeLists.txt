@@ -30,6 +30,9 @@ anthroplan_test(test_io SOURCES io/test_render.cpp LIBS anthroplan_io)
 # export and render end to end; the .glb read back by an independent reader (Python, the glTF spec).
 add_test(NAME IO.ExportAndRenderEndToEnd
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/io/test_motion_outputs.py $<TARGET_FILE:anthroplan>)
+# plan --dump-cspace and the Cspace pictures (Debian's python3-matplotlib).
+add_test(NAME IO.CspaceDumpDescribesTheSearchAndDraws
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/io/test_cspace_dump.py $<TARGET_FILE:anthroplan>)
 # The web viewer in headless Chromium (make viewer builds the page; Debian's chromium, puppeteer-core from npm).
 add_test(NAME Viewer.HeadlessChromiumPlaysAnExportedPlan
   COMMAND node ${CMAKE_SOURCE_DIR}/viewer/test/viewer_test.mjs ${CMAKE_BINARY_DIR}/viewer/index.html $<TARGET_FILE:anthroplan>)
@@ -37,3 +40,15 @@ anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anth
 # The experiment runner end to end (Debian's python3 with python3-yaml).
 add_test(NAME Experiments.SweepRecordsResumesAndTabulates
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_sweep.py $<TARGET_FILE:anthroplan>)
+# The sweep's exports and workflow (python3-matplotlib, snakemake): OMPL benchmark logs read back as OMPL's
+# ompl_benchmark_statistics.py reads them, the success plot, and the Snakemake workflow (dry runs of both profiles,
+# then a tiny sweep under each).
+add_test(NAME Experiments.OmplBenchmarkLogsReadBack
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_ompl_logs.py)
+add_test(NAME Experiments.SuccessPlotCountsCertifiedRunsWithinBudget
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_success_plot.py)
+add_test(NAME Experiments.WorkflowPlansShardsAndRunsUnderBothProfiles
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_workflow.py $<TARGET_FILE:anthroplan>)
+# The problem generator: deterministic, checked, and the shipped sets in data/generated/ up to date.
+add_test(NAME Experiments.GeneratedProblemsAreDeterministicCheckedAndShipped
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_generate_problems.py $<TARGET_FILE:anthroplan>)

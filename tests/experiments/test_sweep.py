@@ -57,6 +57,28 @@ def main():
         check(again.returncode == 0 and "4 already recorded, 0 to go" in again.stderr, f"resume: {again.stderr}")
         with open(os.path.join(out, "records.jsonl")) as f:
             check(sum(1 for line in f if line.strip()) == 4, "resuming must not add records")
+        # The runner itself killed mid-write leaves a cut line: the next call drops it and redoes that run.
+        with open(os.path.join(out, "records.jsonl")) as f:
+            lines = [line for line in f if line.strip()]
+        with open(os.path.join(out, "records.jsonl"), "w") as f:
+            f.writelines(lines[:3])
+            f.write(lines[3][: len(lines[3]) // 2])
+        repaired = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary, "--quiet")
+        check(repaired.returncode == 0, f"repair: {repaired.stderr}")
+        with open(os.path.join(out, "records.jsonl")) as f:
+            try:
+                parsed = [json.loads(line) for line in f if line.strip()]
+            except ValueError as e:
+                parsed = []
+                check(False, f"after a cut line the records must be valid JSONL again: {e}")
+        check(len(parsed) == 4 and len({r["run"]["id"] for r in parsed}) == 4, f"4 distinct records after repair, got {len(parsed)}")
+        # Relative --out and --anthroplan mean the caller's directory, not the repository root.
+        rel = subprocess.run([sys.executable, os.path.join(ROOT, "experiments/run_sweep.py"), sweep, "--out", "rel",
+                              "--anthroplan", os.path.relpath(binary, tmp), "--quiet"], cwd=tmp, capture_output=True, text=True)
+        check(rel.returncode == 0, f"relative paths: {rel.stderr}")
+        with open(os.path.join(tmp, "rel", "records.jsonl")) as f:
+            statuses = sorted(json.loads(line)["status"] for line in f if line.strip())
+        check(statuses == ["crashed", "crashed", "solved", "solved"], f"relative paths: statuses {statuses}")
         table = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"))
         check(table.returncode == 0 and "| human_simple | cgroups [default] | 1 | 1/1 |" in table.stdout, f"table: {table.stdout}{table.stderr}")
         latex = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"), "--latex")
