@@ -1,5 +1,5 @@
-# The full profile (make experiments PROFILE=full): every shipped problem and the first 100 MotionBenchMaker
-# Baxter problems of each set, anthroplan against every OMPL planner, ten seeds, 30 s per run. Hours.
+# The full profile (make experiments PROFILE=full): every shipped problem, the first 100 MotionBenchMaker
+# Baxter problems of each set and the eight generated families (data/generated/), anthroplan against every OMPL planner, ten seeds, 30 s per run. Hours.
 format: anthroplan-sweep/1
 name: full
 time_limit_s: 30
@@ -15,6 +15,14 @@ problems:
   - data/problems/human48_two_apertures.yaml
   - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 100}
   - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 100}
+  - {generated: data/generated/bomb_aperture-medium}
+  - {generated: data/generated/bomb_clutter-medium}
+  - {generated: data/generated/bomb_low_beam-medium}
+  - {generated: data/generated/bomb_shelves-medium}
+  - {generated: data/generated/human_aperture-medium}
+  - {generated: data/generated/human_clutter-medium}
+  - {generated: data/generated/human_low_beam-medium}
+  - {generated: data/generated/human_shelves-medium}
 planners: [cgroups, "ompl:RRTConnect", "ompl:PRM", "ompl:LazyPRM", "ompl:KPIECE1", "ompl:BiTRRT", "ompl:RRTstar", "ompl:QRRT"]
 settings:
   - {label: default, args: []}
