@@ -363,6 +363,18 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
   std::call_once(f.once[b], [&] {
     auto values = std::make_unique<float[]>(B * B * B);
     const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
+    // A brick with no surface within cap of any of its nodes saturates whole: one query at its centre, out to
+    // cap plus the nodes' farthest distance from it, decides (the value each node's own query would give).
+    const double reach = 0.5 * (B - 1) * f.h * std::sqrt(3.0);
+    const Vec3 centre = f.origin + f.h * (Vec3(x0, y0, z0) + Vec3::Constant(0.5 * (B - 1)));
+    const double dc = signed_distance(centre, settings_.cap_m + reach);
+    if (dc == std::numeric_limits<double>::infinity() || dc <= -(settings_.cap_m + reach)) {
+      const float v = static_cast<float>((dc > 0 ? settings_.cap_m : -settings_.cap_m) - kFieldSlack_m);
+      std::fill(values.get(), values.get() + B * B * B, v);
+      f.storage[b] = std::move(values);
+      f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
+      return;
+    }
     for (int k = 0; k < B; ++k)
       for (int j = 0; j < B; ++j)
         for (int i = 0; i < B; ++i) {
