@@ -13,6 +13,7 @@ problems:
   - data/problems/two_apertures.yaml
   - data/problems/box_reach.yaml
   - data/problems/human48_two_apertures.yaml
+  - data/problems/three_doorways.yaml
   - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 100}
   - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 100}
   - {generated: data/generated/bomb_aperture-medium}

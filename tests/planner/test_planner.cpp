@@ -1,6 +1,7 @@
 // The Cspace-group planner on constructed trees and on the shipped problems.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -298,6 +299,38 @@ TEST(Planner, EveryFirstGroupLinkageOfFigureThreePlansAndCertifies) {
     EXPECT_EQ(parse_first_group_linkage(first_group_linkage_name(l)), l);
   }
   EXPECT_THROW(parse_first_group_linkage("whole_body"), std::invalid_argument);
+}
+
+/// Where the base group's path (x, y, yaw) crosses the plane x = x0 (the first crossing); NaN if it does not.
+double crossing_y(const std::vector<std::vector<double>>& path, double x0) {
+  for (size_t i = 1; i < path.size(); ++i) {
+    const double a = path[i - 1][0] - x0, b = path[i][0] - x0;
+    if (a * b <= 0 && a != b) return path[i - 1][1] + a / (a - b) * (path[i][1] - path[i - 1][1]);
+  }
+  return std::nan("");
+}
+
+// three_doorways: a lintel at 0.95 m straight ahead, a slot as wide as the torso is thick to the right, a
+// full-height doorway to the left. Each linkage of Figure 3 takes its own: the column of the smallest dimension
+// ducks under the lintel, the upright column passes the slot, the full torso needs the tall doorway.
+TEST(Planner, TheThreeLinkagesOfFigureThreeTakeThreeDifferentDoorways) {
+  const Problem p = load_problem(test::kData + "/problems/three_doorways.yaml");
+  const std::pair<FirstGroupLinkage, std::pair<double, double>> cases[] = {
+      {FirstGroupLinkage::minimum_dimension, {-0.6, 0.6}},       // A, under the lintel
+      {FirstGroupLinkage::upright_thickness, {-1.77, -1.38}},    // B, through the slot
+      {FirstGroupLinkage::full_torso, {1.125, 2.325}}};          // C, the tall doorway
+  for (const auto& [linkage, doorway] : cases) {
+    SCOPED_TRACE(first_group_linkage_name(linkage));
+    PlannerSettings s;
+    s.first_group_linkage = linkage;
+    const PlanResult r = plan(p, s);
+    ASSERT_EQ(r.status, "solved") << r.failure_reason;
+    EXPECT_TRUE(r.certified);
+    ASSERT_FALSE(r.groups.empty());
+    const double y = crossing_y(r.groups[0].path, 2.0);
+    EXPECT_GT(y, doorway.first);
+    EXPECT_LT(y, doorway.second);
+  }
 }
 
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
