@@ -333,6 +333,34 @@ TEST(Planner, TheThreeLinkagesOfFigureThreeTakeThreeDifferentDoorways) {
   }
 }
 
+/// Groups whose path moves the preceding group's parameter t backwards somewhere (back-up motion).
+int groups_backing_up(const PlanResult& r) {
+  int n = 0;
+  for (const GroupOutcome& g : r.groups) {
+    if (!g.spec.has_parameter) continue;
+    bool back = false;
+    for (size_t i = 1; i < g.path.size(); ++i) back = back || g.path[i][0] < g.path[i - 1][0] - 1e-12;
+    n += back;
+  }
+  return n;
+}
+
+// The whole planner with either parameter: box_reach backs up somewhere when it may (nontemporal, the
+// default), and never with a temporal parameter, solving and certifying both ways.
+TEST(Planner, ATemporalParameterNeverBacksUpWhereTheNontemporalOneDoes) {
+  const Problem p = load_problem(test::kData + "/problems/box_reach.yaml");
+  PlannerSettings s;
+  const PlanResult free_t = plan(p, s);
+  ASSERT_EQ(free_t.status, "solved") << free_t.failure_reason;
+  EXPECT_TRUE(free_t.certified);
+  EXPECT_GE(groups_backing_up(free_t), 1);
+  s.search.temporal = true;
+  const PlanResult temporal = plan(p, s);
+  ASSERT_EQ(temporal.status, "solved") << temporal.failure_reason;
+  EXPECT_TRUE(temporal.certified);
+  EXPECT_EQ(groups_backing_up(temporal), 0);
+}
+
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
   Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
   p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table
