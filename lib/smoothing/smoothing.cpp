@@ -78,7 +78,9 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   if (!(total > 0)) return finish(path);
   WaypointProblem wp;
   wp.certifier = &certifier;
-  wp.P = resample_path(path, total / std::max(2, s.waypoints), true);
+  // Four waypoints per corner of the shortcut path at most: a path of few corners needs no more.
+  const int pieces = std::max(2, std::min(s.waypoints, 4 * static_cast<int>(path.size() - 1)));
+  wp.P = resample_path(path, total / pieces, true);
   const Figure& figure = certifier.world().figure();
   for (int d = 0; d < figure.dof_count(); ++d) {
     double lo = wp.P.front()[d], hi = lo;
