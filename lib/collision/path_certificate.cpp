@@ -111,4 +111,78 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
   return taken;
 }
 
+int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, int window,
+                          double keep_m, Rng& rng) {
+  int taken = 0;
+  if (path.size() < 3) return 0;
+  const int dofs = static_cast<int>(path.front().size());
+  const CollisionWorld& world = certifier.world();
+  FigureState state;
+  std::vector<DistanceBound> bounds;
+  // Per link, the least of keep_m and its clearance lower bound over the points i+1 .. j-1 of `p`.
+  auto least_clearance = [&](const std::vector<Eigen::VectorXd>& p, int i, int j, std::vector<double>& least) {
+    least.assign(certifier.query().environment_links().size(), keep_m);
+    for (int k = i + 1; k < j; ++k) {
+      forward_kinematics(world.figure(), p[k], state);
+      world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
+      for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
+    }
+  };
+  std::vector<double> old_least, new_least;
+  std::vector<Eigen::VectorXd> trial;
+  for (int t = 0; t < tries; ++t) {
+    const int n = static_cast<int>(path.size());
+    int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
+    if (i > j) std::swap(i, j);
+    j = std::min(j, i + window);
+    const int d = static_cast<int>(rng.uniform() * dofs);
+    if (j - i < 2) continue;
+    // Arc length along the path between i and j, for the joint's new schedule.
+    std::vector<double> s(j - i + 1, 0.0);
+    for (int k = i + 1; k <= j; ++k) s[k - i] = s[k - i - 1] + (path[k] - path[k - 1]).norm();
+    if (!(s.back() > 0)) continue;
+    double old_length = 0, new_length = 0, moved = 0;
+    trial.assign(path.begin() + i, path.begin() + j + 1);
+    for (int k = i + 1; k < j; ++k) {
+      const double v = path[i][d] + s[k - i] / s.back() * (path[j][d] - path[i][d]);
+      moved = std::max(moved, std::abs(v - path[k][d]));
+      trial[k - i][d] = v;
+    }
+    if (moved < 1e-9) continue;  // the joint already moves linearly there
+    for (int k = 1; k < static_cast<int>(trial.size()); ++k) {
+      old_length += (path[i + k] - path[i + k - 1]).norm();
+      new_length += (trial[k] - trial[k - 1]).norm();
+    }
+    if (new_length >= old_length - 1e-9) continue;
+    bool free = true;
+    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment(trial[k - 1], trial[k]).free;
+    if (!free) continue;
+    if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
+      least_clearance(path, i, j, old_least);
+      least_clearance(trial, 0, j - i, new_least);
+      bool kept = true;
+      for (size_t l = 0; l < old_least.size() && kept; ++l) kept = new_least[l] >= old_least[l] - 1e-9;
+      if (!kept) continue;
+    }
+    std::copy(trial.begin(), trial.end(), path.begin() + i);
+    ++taken;
+  }
+  return taken;
+}
+
+void drop_collinear_points(std::vector<Eigen::VectorXd>& path, double tolerance) {
+  if (path.size() < 3) return;
+  std::vector<Eigen::VectorXd> out{path.front()};
+  for (size_t k = 1; k + 1 < path.size(); ++k) {
+    const Eigen::VectorXd& a = out.back();
+    const Eigen::VectorXd& c = path[k + 1];
+    const Eigen::VectorXd ac = c - a;
+    const double len2 = ac.squaredNorm();
+    const double u = len2 > 0 ? std::clamp((path[k] - a).dot(ac) / len2, 0.0, 1.0) : 0.0;
+    if ((a + u * ac - path[k]).norm() > tolerance) out.push_back(path[k]);
+  }
+  out.push_back(path.back());
+  path = std::move(out);
+}
+
 }  // namespace anthroplan

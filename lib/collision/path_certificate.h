@@ -64,4 +64,18 @@ std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& p
 /// straight segment wherever the certifier proves it free. Returns the number taken. Ends are kept.
 int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng);
 
+/// Partial shortcuts (as OMPL's PathSimplifier::partialShortcutPath does, per joint): draws points i < j (at
+/// most `window` apart) and one joint that moves between them, and moves that joint alone linearly, by arc
+/// length, from its value at i to its value at j over the points between, the other joints unchanged. Kept
+/// when every changed segment passes the certifier, the path gets shorter, and no link's clearance over the
+/// changed points falls below the lesser of `keep_m` and what it was there (the links' clearance lower
+/// bounds, CollisionWorld::link_clearance_lower_bounds; keep_m 0: not checked).
+/// Returns the number kept.
+int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, int window,
+                          double keep_m, Rng& rng);
+
+/// Drops interior points that lie on the straight segment of their neighbours (within `tolerance` in the
+/// joint-space norm): the same motion with fewer corners.
+void drop_collinear_points(std::vector<Eigen::VectorXd>& path, double tolerance = 1e-9);
+
 }  // namespace anthroplan

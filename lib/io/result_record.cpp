@@ -113,6 +113,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("smoothing").begin_object();
   j.key("method").value(r.smoothing);
   j.key("shortcuts").value(r.smoothing_shortcuts);
+  j.key("partial_shortcuts").value(r.smoothing_partial_shortcuts);
   j.key("evaluations").value(r.smoothing_evaluations);
   j.key("reverted_segments").value(r.smoothing_reverted);
   j.key("optimizer_stop");

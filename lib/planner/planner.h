@@ -97,7 +97,7 @@ struct PlanResult {
   std::string smoothing = "none";
   PathMetrics raw_metrics;
   double time_smoothing_s = 0.0;
-  int smoothing_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
+  int smoothing_shortcuts = 0, smoothing_partial_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
   std::string smoothing_stop;        ///< why the optimizer stopped (NLopt's return code), when it ran
 };
 

@@ -12,6 +12,7 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   const SmoothingResult s = smoother(certifier, r.trajectory);
   r.time_smoothing_s = s.time_s;
   r.smoothing_shortcuts = s.shortcuts;
+  r.smoothing_partial_shortcuts = s.partial_shortcuts;
   r.smoothing_evaluations = s.evaluations;
   r.smoothing_reverted = s.reverted_segments;
   r.smoothing_stop = s.nlopt_result;

@@ -70,6 +70,15 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   Rng rng(s.seed);
   Path path = trajectory;
   out.shortcuts = shortcut_path(certifier, path, s.shortcut_tries, rng);
+  if (s.partial_shortcut_tries > 0 && path.size() > 2) {
+    double length = 0;
+    for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+    path = resample_path(path, length / std::max(2, s.partial_points), true);
+    out.partial_shortcuts = partial_shortcut_path(certifier, path, s.partial_shortcut_tries, s.partial_window,
+                                                  s.safety_distance_m, rng);
+    drop_collinear_points(path);
+    out.shortcuts += shortcut_path(certifier, path, s.shortcut_tries, rng);
+  }
   if (s.method == SmoothingSettings::Method::shortcut) return finish(path);
 
   // Waypoints: the shortcut path with its segments split to about `waypoints` pieces in all.

@@ -1,6 +1,6 @@
 #pragma once
 /// Post-processing of a certified trajectory (the paper's future work): shortcuts in the full configuration
-/// space, then an NLopt optimization of the interior waypoints of the whole-body trajectory, then
+/// space, partial shortcuts of one joint at a time, shortcuts again, then an NLopt optimization of the interior waypoints of the whole-body trajectory, then
 /// re-certification, where a segment that fails goes back to its unsmoothed form. Every trajectory it returns
 /// is certified by the PathCertifier it is given and lies within the joint limits. Deterministic for a seed.
 #include <Eigen/Core>
@@ -19,7 +19,12 @@ struct SmoothingSettings {
   /// least clearance along the input where that was less (measured by sphere covers: lower bounds).
   double safety_distance_m = 0.02;
   int shortcut_tries = 300;
-  int waypoints = 24;              ///< about this many segments in the optimized trajectory
+  /// Partial shortcuts (one joint at a time, path_certificate.h) on the shortcut path split into about
+  /// `partial_points` pieces, each over at most `partial_window` of them; 0 tries: none.
+  int partial_shortcut_tries = 300;
+  int partial_points = 64;
+  int partial_window = 16;
+  int waypoints = 16;              ///< about this many segments in the optimized trajectory
   int max_evaluations = 120;      ///< NLopt evaluations (a count, not a time: results stay deterministic)
   double max_point_step = 0.05;    ///< the output is resampled so that no joint moves more between points
   uint64_t seed = 1;
@@ -28,6 +33,7 @@ struct SmoothingSettings {
 struct SmoothingResult {
   std::vector<Eigen::VectorXd> trajectory;
   int shortcuts = 0;               ///< shortcuts taken
+  int partial_shortcuts = 0;       ///< partial (one-joint) shortcuts taken
   int evaluations = 0;             ///< NLopt objective evaluations
   int reverted_segments = 0;       ///< optimized segments that failed certification and went back
   std::string nlopt_result;        ///< NLopt's return code, when it ran

@@ -132,6 +132,43 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
   EXPECT_GE(problems, 8);
 }
 
+double path_length(const std::vector<Eigen::VectorXd>& p) {
+  double l = 0;
+  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
+  return l;
+}
+
+TEST(PartialShortcuts, ShortenOneJointAtATimeKeepTheEndsAndTheCertificate) {
+  const Planned planned("box_reach");
+  ASSERT_EQ(planned.result.status, "solved");
+  const PathCertifier certifier(*planned.world, planned.world->full_query(), 0.01);
+  std::vector<Eigen::VectorXd> path = resample_path(planned.result.trajectory, 0.2);
+  const std::vector<Eigen::VectorXd> before = path;
+  Rng rng(3);
+  const int taken = partial_shortcut_path(certifier, path, 200, 16, 0.02, rng);
+  EXPECT_GT(taken, 0);
+  ASSERT_EQ(path.size(), before.size());
+  EXPECT_EQ(path.front(), before.front());
+  EXPECT_EQ(path.back(), before.back());
+  EXPECT_LT(path_length(path), path_length(before) - 1e-6);
+  EXPECT_TRUE(certify_trajectory(certifier, path).certified);
+  Rng again(3);
+  std::vector<Eigen::VectorXd> repeat = before;
+  partial_shortcut_path(certifier, repeat, 200, 16, 0.02, again);
+  EXPECT_EQ(repeat, path);  // deterministic for a seed
+}
+
+TEST(PartialShortcuts, CollinearPointsAreDroppedAndCornersKept) {
+  std::vector<Eigen::VectorXd> p{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(2, 2), Eigen::Vector2d(3, 2),
+                                 Eigen::Vector2d(4, 2)};
+  drop_collinear_points(p);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[1], Eigen::VectorXd(Eigen::Vector2d(2, 2)));
+  std::vector<Eigen::VectorXd> two{Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0)};
+  drop_collinear_points(two);
+  EXPECT_EQ(two.size(), 2u);
+}
+
 TEST(Smoothing, NoneLeavesThePlanAsItIsAndShortcutOnlyShortens) {
   Planned p("bomb_robot_simple");
   ASSERT_EQ(p.result.status, "solved");
