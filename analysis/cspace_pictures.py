@@ -131,7 +131,17 @@ def draw_group(d, out, slices):
             ax.tick_params(labelsize=6)
         panels[0][0].set_ylabel(names[2], fontsize=8)
         fig.suptitle(title, fontsize=9)
-    fig.tight_layout()
+    from matplotlib.patches import Patch
+    handles = [Patch(color=(0.20, 0.22, 0.28), label="forbidden"),
+               Patch(color=(0.93, 0.93, 0.93), label=f"free, nearer than the clearance ({d['clearance_cells_used']} cells)"
+                     if d["region_of_cell"] else "free")]
+    if "0" in d["cells"]:
+        handles.append(Patch(color=(0.80, 0.80, 0.80), label="not classified (lazy)"))
+    if d["region_of_cell"]:
+        handles.insert(2, Patch(color=(0.75, 0.65, 0.85), label="regions (one colour each)"))
+    handles.append(plt.Line2D([], [], color="#c0392b", lw=1.8, label="path"))
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     tmp = out + ".tmp.png"
     fig.savefig(tmp, dpi=110)
     plt.close(fig)
