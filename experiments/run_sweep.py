@@ -178,6 +178,8 @@ def execute(run, binary, out_dir, time_limit_s, memory_limit_mb):
         code, err = proc.returncode, proc.stderr.decode(errors="replace")[-2000:]
     except subprocess.TimeoutExpired:
         code, err = "killed", f"killed after {time_limit_s + 30} s"
+    except OSError as e:  # the binary itself cannot start (missing, or being rebuilt): not this run's fault
+        raise SweepError(f"cannot start {binary}: {e}")
     wall = time.monotonic() - started
     record = None
     if code in (0, 1) and os.path.exists(record_path):
@@ -225,7 +227,13 @@ def main():
                    for r in todo]
         try:
             for f in concurrent.futures.as_completed(futures):
-                record = f.result()
+                try:
+                    record = f.result()
+                except SweepError as e:
+                    for g in futures:
+                        g.cancel()
+                    print(f"\nrun_sweep: {e}; the runs recorded so far are kept: rerun to resume", file=sys.stderr)
+                    return 2
                 with lock:
                     records.write(json.dumps(record, sort_keys=True) + "\n")
                     records.flush()

@@ -2,8 +2,9 @@
 # The main job (make demo): checks every shipped problem and the 1,200 MotionBenchMaker Baxter problems with
 # `anthroplan check`, plans every shipped problem (the paper's two scenes among them) with `anthroplan plan`,
 # and writes what it found to out/demo/ (check reports, result records in plans/, a filmstrip and an
-# animated glTF of every plan in pictures/, a summary in out/demo/summary.md). Progress on a terminal; quiet when piped. A plan that fails is reported, not fatal:
-# the summary says which problems the planner does not solve yet.
+# animated glTF of every plan in pictures/, the Cspace pictures of the paper's two scenes in cspace/, a
+# summary in out/demo/summary.md). Progress on a terminal; quiet when piped. A plan that fails is reported,
+# not fatal: the summary says which problems the planner does not solve yet.
 set -euo pipefail
 build=${1:-build}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -52,11 +53,13 @@ for p in "$root"/data/problems/*.yaml; do
   name=$(basename "$p" .yaml)
   $tty && echo "planning $name"
   set +e
-  "$bin" plan "$p" -o "$out.tmp/plans/$name.json" --quiet > /dev/null 2> "$out.tmp/plans/$name.log"
+  dump=()  # the paper's two scenes: their groups' Cspaces too (pictures in cspace/NAME/)
+  case "$name" in two_apertures|bomb_robot_clutter) dump=(--dump-cspace "$out.tmp/cspace/$name/data") ;; esac
+  "$bin" plan "$p" -o "$out.tmp/plans/$name.json" --quiet "${dump[@]}" > /dev/null 2> "$out.tmp/plans/$name.log"
   rc=$?
   set -e
   if [ -f "$out.tmp/plans/$name.json" ]; then
-    python3 - "$out.tmp/plans/$name.json" "$name" >> "$summary" <<'PY'
+    /usr/bin/python3 - "$out.tmp/plans/$name.json" "$name" >> "$summary" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 m = r["metrics"]
@@ -89,6 +92,14 @@ for plan in "$out.tmp"/plans/*.json; do
   "$bin" render "$plan" -o "$out.tmp/pictures/$name.png" --frames 6 --size 360x360
   "$bin" export "$plan" --gltf "$out.tmp/pictures/$name.glb" > /dev/null
   echo "![$name](pictures/$name.png)" >> "$summary"
+  echo >> "$summary"
+done
+
+for name in two_apertures bomb_robot_clutter; do
+  [ -d "$out.tmp/cspace/$name/data" ] || continue
+  $tty && echo "drawing the Cspaces of $name"
+  /usr/bin/python3 "$root/analysis/cspace_pictures.py" "$out.tmp/cspace/$name/data" -o "$out.tmp/cspace/$name" > /dev/null
+  echo "Cspaces of $name's groups (analysis/cspace_pictures.py): cspace/$name/group_KK.png" >> "$summary"
   echo >> "$summary"
 done
 

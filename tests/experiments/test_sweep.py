@@ -83,6 +83,12 @@ def main():
         check(table.returncode == 0 and "| human_simple | cgroups [default] | 1 | 1/1 |" in table.stdout, f"table: {table.stdout}{table.stderr}")
         latex = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"), "--latex")
         check("\\begin{tabular}" in latex.stdout, "LaTeX table expected")
+        # A binary that cannot start stops the sweep (exit 2, nothing recorded for it), not every run.
+        missing = run("experiments/run_sweep.py", sweep, "--out", os.path.join(tmp, "missing"), "--anthroplan",
+                      os.path.join(tmp, "no-such-binary"), "--quiet")
+        check(missing.returncode == 2 and "cannot start" in missing.stderr, f"missing binary: {missing.stderr}")
+        with open(os.path.join(tmp, "missing", "records.jsonl")) as f:
+            check(f.read() == "", "a binary that cannot start records nothing")
         bad_sweep = os.path.join(tmp, "bad.yaml")
         with open(bad_sweep, "w") as f:
             f.write(SWEEP.replace("seeds:", "seedz:"))
