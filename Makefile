@@ -40,5 +40,17 @@ experiments: build
 	/usr/bin/python3 analysis/success_plot.py out/experiments/$(PROFILE)/records.jsonl --title "$(PROFILE) sweep" -o out/experiments/$(PROFILE)/success.png
 	@echo "table: out/experiments/$(PROFILE)/table.md"
 
+# The paper (paper/main.tex): TeX Live from Debian where missing (scripts/debian-packages-paper.txt); the ablation
+# sweeps experiments/ablations/$(PROFILE)/*.yaml (quick by default, a few minutes; PROFILE=paper for the paper's,
+# hours), resumable, records in out/ablations/$(PROFILE)/NAME/; every table and figure regenerated from the records
+# into paper/generated/; then latexmk: out/paper/main.pdf.
+.PHONY: paper
+paper: build
+	@bash scripts/setup.sh scripts/debian-packages-paper.txt
+	/usr/bin/python3 experiments/run_ablations.py $(PROFILE) --anthroplan $(BUILD)/anthroplan --jobs $(JOBS)
+	/usr/bin/python3 analysis/paper_artifacts.py $(PROFILE) --anthroplan $(BUILD)/anthroplan
+	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=../out/paper main.tex
+	@echo "paper: out/paper/main.pdf"
+
 clean:
 	rm -rf $(BUILD)

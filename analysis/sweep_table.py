@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Turns a sweep's records (experiments/run_sweep.py: records.jsonl) into a table, Markdown or LaTeX.
 
-Usage: sweep_table.py RECORDS.jsonl [--latex] [--budgets 1,5,10] [-o FILE]
+Usage: sweep_table.py RECORDS.jsonl [--latex] [--budgets 1,5,10] [--by-set] [-o FILE]
 
 Per problem and planner (and setting, when there are several): runs, the share solved with a certified
 trajectory within each time budget (s, whole planning time), the median time of the solved runs, and the
 medians of their path length (rad), minimum clearance (m) and smoothness. Then, per problem, the ratio of
 anthroplan's median time to the best OMPL planner's. Medians, because the machine is shared and noisy.
+With --by-set, the problems of a set (MotionBenchMaker or generated: named SET/NNNN) make one row per planner.
 """
 import argparse
 import collections
@@ -46,6 +47,7 @@ def main():
     ap.add_argument("records")
     ap.add_argument("--latex", action="store_true")
     ap.add_argument("--budgets", default="1,5,10")
+    ap.add_argument("--by-set", action="store_true", help="one row per problem set (SET/NNNN) and planner")
     ap.add_argument("-o", "--output")
     a = ap.parse_args()
     budgets = [float(b) for b in a.budgets.split(",")]
@@ -53,7 +55,8 @@ def main():
     groups = collections.OrderedDict()
     settings = {r["run"]["setting"] for r in records}
     for r in sorted(records, key=lambda r: (r["run"]["problem"], r["run"]["planner"], r["run"]["setting"])):
-        key = (r["run"]["problem"], r["run"]["planner"] + ("" if len(settings) == 1 else " [" + r["run"]["setting"] + "]"))
+        problem = r["run"]["problem"].split("/")[0] if a.by_set else r["run"]["problem"]
+        key = (problem, r["run"]["planner"] + ("" if len(settings) == 1 else " [" + r["run"]["setting"] + "]"))
         groups.setdefault(key, []).append(r)
     header = ["problem", "planner", "runs"] + [f"solved <= {b:g} s" for b in budgets] + \
              ["median time (s)", "median length (rad)", "median min clearance (m)", "median smoothness"]

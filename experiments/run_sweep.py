@@ -22,7 +22,8 @@ A `generated` entry names a directory written by experiments/generate_problems.p
 labelled FAMILY-DIFFICULTY/NNNN (from its index.yaml). Any other key in a problem entry is an error.
 
 Each run's result record (FORMATS.md) goes to DIR/runs/RUN.json and, with the run's identity (`run`:
-problem, planner, setting, seed), as one line of DIR/records.jsonl. Runs already in records.jsonl are
+problem, planner, setting, seed) and provenance (`run`: commit, dirty, machine, binary_sha256), as one line of
+DIR/records.jsonl. Runs already in records.jsonl are
 skipped, so an interrupted sweep resumes where it stopped. A run that crashes, exceeds its memory or hangs
 is recorded with status "crashed" and its exit code: it costs that run only. Runs go to N parallel processes
 (default: the number of cores), each planning on one thread.
@@ -32,6 +33,7 @@ import concurrent.futures
 import hashlib
 import json
 import os
+import platform
 import resource
 import subprocess
 import sys
@@ -142,6 +144,46 @@ def expand_runs(sweep, build_dir):
     return runs
 
 
+def git(*args):
+    try:
+        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def machine():
+    """The machine in words: OS and architecture, CPU model, cores, memory."""
+    cpu = memory = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
+        with open("/proc/meminfo") as f:
+            kb = next((int(line.split()[1]) for line in f if line.startswith("MemTotal:")), 0)
+            memory = f"{kb / 1024 / 1024:.0f} GiB" if kb else ""
+    except (OSError, ValueError):
+        pass
+    parts = [f"{platform.system()} {platform.machine()}", cpu, f"{os.cpu_count()} cores", memory]
+    return ", ".join(p for p in parts if p)
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def provenance(binary):
+    """Where a record comes from: the commit (git rev-parse HEAD, `dirty` when tracked files differ from it),
+    the machine and the binary's SHA-256. Added to every record's `run`."""
+    commit = git("rev-parse", "HEAD")
+    return {"commit": commit or None,
+            "dirty": bool(git("status", "--porcelain", "--untracked-files=no")) if commit else None,
+            "machine": machine(),
+            "binary_sha256": sha256(binary) if os.path.isfile(binary) else None}
+
+
 def done_ids(records_path):
     """Ids of the runs recorded in records_path. A line cut short by a crash of the runner itself is dropped
     from the file (rewritten atomically), so that the records stay valid JSONL; that run is redone."""
@@ -164,7 +206,7 @@ def done_ids(records_path):
     return ids
 
 
-def execute(run, binary, out_dir, time_limit_s, memory_limit_mb):
+def execute(run, binary, out_dir, time_limit_s, memory_limit_mb, origin):
     record_path = os.path.join(out_dir, "runs", run["id"] + ".json")
     limit = memory_limit_mb * 1024 * 1024
 
@@ -188,7 +230,7 @@ def execute(run, binary, out_dir, time_limit_s, memory_limit_mb):
     if record is None:  # crashed, out of memory, hung, or bad input: the run is recorded, the sweep goes on
         record = {"format": "anthroplan-result/1", "planner": run["identity"]["planner"], "status": "crashed",
                   "failure": {"group": -1, "reason": f"exit {code}: {err.strip()}"}}
-    record["run"] = dict(run["identity"], id=run["id"], wall_s=wall)
+    record["run"] = dict(run["identity"], id=run["id"], wall_s=wall, **origin)
     return record
 
 
@@ -223,7 +265,8 @@ def main():
         print(f"{sweep['name']}: {len(runs)} runs, {len(runs) - len(todo)} already recorded, {len(todo)} to go "
               f"on {a.jobs} processes", file=sys.stderr)
     with open(records_path, "a") as records, concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        futures = [pool.submit(execute, r, a.anthroplan, out_dir, sweep["time_limit_s"], sweep["memory_limit_mb"])
+        origin = provenance(a.anthroplan)
+        futures = [pool.submit(execute, r, a.anthroplan, out_dir, sweep["time_limit_s"], sweep["memory_limit_mb"], origin)
                    for r in todo]
         try:
             for f in concurrent.futures.as_completed(futures):
