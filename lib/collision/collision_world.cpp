@@ -311,14 +311,27 @@ bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) c
 
 bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
-  for (const auto& bc : query.env_bodies_) {
+  auto body_hits = [&](const CollisionQuery::BodyCheck& bc) {
     const Sphere& bb = body_bound_[bc.body];
-    if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) continue;
+    if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
     for (int l : bc.links) {
       if (link_env_conservative(state, l)) continue;
       if (!fallback || link_env_certain(state, l)) return true;
       fallbacks_.fetch_add(1, std::memory_order_relaxed);
       if (link_env_exact(state, l, nullptr)) return true;
+    }
+    return false;
+  };
+  // Neighbouring configurations (a grid's cells, a segment's pieces) mostly collide with the same body: the
+  // body that collided last on this thread is tried first. Only the order changes, never the answer.
+  thread_local size_t last_hit = 0;
+  const size_t bodies = query.env_bodies_.size();
+  const size_t first = last_hit < bodies ? last_hit : 0;
+  for (size_t k = 0; k < bodies; ++k) {
+    const size_t b = (first + k) % bodies;
+    if (body_hits(query.env_bodies_[b])) {
+      last_hit = b;
+      return true;
     }
   }
   for (const auto& bp : query.body_pairs_) {
