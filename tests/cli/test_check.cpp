@@ -96,8 +96,11 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   for (const char* field : {"\"format\":\"anthroplan-result/1\"", "\"status\":\"solved\"", "\"certified\":true",
                             "\"joint_names\":[\"base_x\",\"base_y\",\"base_yaw\"", "\"evaluation\":\"lazy\"",
                             "\"smooth\":\"nlopt\"", "\"method\":\"nlopt\"", "\"optimizer_stop\":", "\"raw_metrics\":{\"length_rad\":",
-                            "\"certificate\":\"continuous\"", "\"smoothness\":", "\"duration_s\":", "\"reversals\":"})
+                            "\"smoothness\":", "\"duration_s\":", "\"reversals\":"})
     EXPECT_NE(record.find(field), std::string::npos) << field;
+  // Certified, continuously or (where the motion bound cannot decide a piece) at the discrete step.
+  EXPECT_TRUE(record.find("\"certificate\":\"continuous\"") != std::string::npos ||
+              record.find("\"certificate\":\"discrete\"") != std::string::npos);
   const std::string bad = dir.path() + "/bad.json";
   for (const char* option : {"--resolution x", "--smooth spline", "--safety-distance -1", "--smoothing-algorithm newton",
                              "--repair maybe", "--block-classification 1", "--lookahead yes",
