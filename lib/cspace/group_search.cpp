@@ -302,8 +302,58 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     result.failure = "goal cell forbidden at " + res.str();
     return result;
   }
+  // The tube around the path to avoid: its polyline sampled at half a cell, cells within the radius marked.
+  std::vector<char> avoided;
+  if (!settings.avoid_path.empty()) {
+    avoided.assign(grid.cell_count(), 0);
+    const int r = std::max(0, settings.avoid_radius_cells);
+    const int n = grid.dims();
+    auto cell_coords = [&](const std::vector<double>& p) { return grid.coords(grid.cell_of(p)); };
+    const std::vector<int> cs = grid.coords(s), cg = grid.coords(g);
+    // Distance over the axes but the last: the tube is a neighbourhood of the path's projection, whole along
+    // the last axis, so that the path cannot come back into it by turning that one joint (a base's yaw).
+    const int m = std::max(1, n - 1);
+    auto near = [&](const std::vector<int>& x, const std::vector<int>& y) {
+      int64_t d = 0;
+      for (int a = 0; a < m; ++a) d += static_cast<int64_t>(x[a] - y[a]) * (x[a] - y[a]);
+      return d <= static_cast<int64_t>(r) * r;
+    };
+    auto mark = [&](const std::vector<int>& centre) {
+      std::vector<int> offset(n, -r), y(n);
+      if (n > 1) offset[n - 1] = -centre[n - 1];
+      while (true) {
+        bool inside = true;
+        for (int a = 0; a < n; ++a) {
+          y[a] = centre[a] + offset[a];
+          inside = inside && y[a] >= 0 && y[a] < grid.axes()[a].cells;
+        }
+        if (inside && near(y, centre) && !near(y, cs) && !near(y, cg)) avoided[grid.index(y)] = 1;
+        int a = n - 1;
+        while (a >= 0 && ++offset[a] > (a == n - 1 && n > 1 ? grid.axes()[a].cells - 1 - centre[a] : r))
+          offset[a] = a == n - 1 && n > 1 ? -centre[a] : -r, --a;
+        if (a < 0) break;
+      }
+    };
+    const auto& path = settings.avoid_path;
+    for (size_t i = 0; i < path.size(); ++i) {
+      mark(cell_coords(path[i]));
+      if (i + 1 == path.size()) break;
+      double cells_apart = 0;  // the segment's length in cells (max over axes)
+      for (int a = 0; a < n; ++a) {
+        const double w = (grid.axes()[a].hi - grid.axes()[a].lo) / grid.axes()[a].cells;
+        cells_apart = std::max(cells_apart, std::abs(path[i + 1][a] - path[i][a]) / w);
+      }
+      const int pieces = static_cast<int>(std::ceil(2 * cells_apart));
+      for (int k = 1; k < pieces; ++k) {
+        std::vector<double> p(n);
+        for (int a = 0; a < n; ++a) p[a] = path[i][a] + (path[i + 1][a] - path[i][a]) * k / pieces;
+        mark(cell_coords(p));
+      }
+    }
+  }
   for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
-    Admissibility admissible(grid, forbidden, lazy, c, s, g);
+    Admissibility admissible_at_clearance(grid, forbidden, lazy, c, s, g);
+    auto admissible = [&](int64_t cell) { return (avoided.empty() || !avoided[cell]) && admissible_at_clearance(cell); };
     std::vector<int64_t> cells;
     if (settings.search == GroupSearchSettings::Search::cells || temporal) {
       cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; });

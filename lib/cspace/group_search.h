@@ -25,6 +25,11 @@ struct GroupSearchSettings {
   int threads = 0;  ///< for eager classification; 0: all cores
   /// Keep the region decomposition in the result (region_of_cell, region_graph), for pictures.
   bool keep_decomposition = false;
+  /// A path to stay away from (Cspace points, as GroupSearchResult::path), for backtracking to a different way:
+  /// cells within `avoid_radius_cells` of it over every axis but the last (whole along the last) are not
+  /// admissible, except near the start and goal cells. Empty: none.
+  std::vector<std::vector<double>> avoid_path;
+  int avoid_radius_cells = 4;
 };
 
 struct GroupSearchResult {

@@ -336,7 +336,11 @@ class Planner {
     // their goal, 2 held at their start (each tried when the one before finds no path).
     std::vector<int> pose_mode(n, 0);
     constexpr int kPoseModes = 3;
-    const int kVariants = settings_.lookahead ? 8 : 4;
+    // Per lookahead mode: as set; more clearance; the other search; no clearance; away from its last path.
+    constexpr int kPerMode = 5;
+    const int kVariants = settings_.lookahead ? 2 * kPerMode : kPerMode;
+    // Each group's last path found, for the variant that keeps away from it.
+    std::vector<std::vector<std::vector<double>>> last_path(n);
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -346,17 +350,20 @@ class Planner {
         return;
       }
       const GroupSpec& g = groups_[k];
-      // Variants for backtracking: as set; more clearance; the other search; no clearance; then, with
-      // lookahead, the same four without it.
+      // Variants for backtracking: as set; more clearance; the other search; no clearance; away from its last
+      // path; then, with lookahead, the same five without it.
       // A first group with a linkage of the paper's Figure 3 checks that linkage instead (no lookahead).
       const bool linkage = k == 0 && first_query_ != nullptr;
       const bool lookahead = settings_.lookahead && variant[k] < kVariants / 2 && !linkage;
       GroupSearchSettings s = base;
-      const int v = variant[k] % 4;
+      const int v = variant[k] % kPerMode;
       if (v == 1) s.clearance_cells += 2;
       if (v == 2) s.search = s.search == GroupSearchSettings::Search::regions ? GroupSearchSettings::Search::cells
                                                                              : GroupSearchSettings::Search::regions;
       if (v == 3) s.clearance_cells = 0;
+      // A different way: the regions (or cells) away from the path this group took before, whose later groups
+      // found no path; the clearance and search variants above mostly find the same way again.
+      if (v == 4) s.avoid_path = last_path[k];
       CspaceGrid grid(axes_of(g));
       std::vector<double> from, to;
       if (g.has_parameter) {
@@ -472,6 +479,7 @@ class Planner {
         out.regions = found.regions;
         out.cells_classified = grid.classified();
         r.regions += found.regions;
+        last_path[k] = found.path;
         paths_.erase(paths_.begin() + k, paths_.end());
         paths_.emplace_back(found.path, grid.axes());
         r.groups.resize(k);

@@ -260,6 +260,53 @@ Problem two_corridor_problem(const TempDir& dir) {
   return p;
 }
 
+/// The same carrier between two corridors equally wide (1.6 m): the north one, on the straight way, under an
+/// overhang 0.25 m above the floor that the base passes under and the disc does not; the south one open.
+Problem overhang_problem(const TempDir& dir) {
+  Problem p = two_corridor_problem(dir);
+  p.name = "overhang";
+  p.figure_source.base.y_hi = 2.3;
+  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
+  p.scene.environment.obstacles.clear();
+  auto wall = [&](const char* id, Vec3 centre, Vec3 size) {
+    Obstacle o;
+    o.id = id;
+    o.shapes.push_back({Shape::box(size), pose_from_xyz_rpy(centre, Vec3::Zero())});
+    p.scene.environment.obstacles.push_back(o);
+  };
+  wall("block", {0, 0, 0.5}, {2, 0.8, 1});
+  wall("north_wall", {0, 2.1, 0.5}, {2, 0.2, 1});
+  wall("south_wall", {0, -2.1, 0.5}, {2, 0.2, 1});
+  wall("overhang", {0, 1.2, 0.625}, {2, 1.6, 0.75});
+  p.start = p.figure->neutral_configuration();
+  p.start[p.figure->find_dof("base_x")] = -2.0;
+  p.start[p.figure->find_dof("base_y")] = 1.2;
+  p.goal = p.start;
+  p.goal[p.figure->find_dof("base_x")] = 2.0;
+  p.goal[p.figure->find_dof("arm")] = 0.5;
+  return p;
+}
+
+// Backtracking that needs a different way, not another clearance or search: the base's first path runs under
+// the overhang, where the disc cannot follow; clearance and search variants find the same corridor again (it is
+// as wide as the other), and only the variant that keeps away from the failed path takes the south corridor.
+TEST(Planner, BacktrackingFindsADifferentWayWhereClearanceAndSearchCannot) {
+  TempDir dir;
+  const Problem p = overhang_problem(dir);
+  PlannerSettings s;
+  s.lookahead = false;  // the paper's groups: the base does not see the disc
+  s.repair = false;     // only backtracking can solve it
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_GE(r.backtracks, 4);  // more clearance, the other search, no clearance, then away from the path
+  double least_y = 1e9;
+  for (const auto& q : r.trajectory) least_y = std::min(least_y, q[p.figure->find_dof("base_y")]);
+  EXPECT_LT(least_y, -0.4);  // through the south corridor
+  s.backtrack_budget = 3;    // the three variants before it: no way through
+  EXPECT_EQ(plan(p, s).status, "no_path");
+}
+
 TEST(Planner, AConstructedProblemThatNeedsBacktracking) {
   TempDir dir;
   const Problem p = two_corridor_problem(dir);
