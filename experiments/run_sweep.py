@@ -13,7 +13,10 @@ The sweep file (format anthroplan-sweep/1):
       - data/problems/human_simple.yaml
       - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 3}   # MotionBenchMaker problems 1..3
       - {generated: data/generated/human_shelves-medium}       # every NNNN.yaml there, sorted
-    planners: [cgroups, ompl:RRTConnect]
+    planners:                   # names, or variants under their own name: {name: N, planner: P, args: [...]}
+      - cgroups
+      - ompl:RRTConnect
+      - {name: cgroups-lazy, planner: cgroups, args: [--search, cells, --evaluation, lazy]}
     settings:                   # optional: labelled extra arguments (ablations); default one empty set
       - {label: default, args: []}
     seeds: [1, 2]
@@ -130,16 +133,26 @@ def expand_problems(sweep, build_dir):
 def expand_runs(sweep, build_dir):
     runs = []
     for problem, problem_args in expand_problems(sweep, build_dir):
-        for planner in sweep["planners"]:
+        for entry in sweep["planners"]:
+            # A planner: its name (cgroups, ompl:NAME), or {name: LABEL, planner: P, args: [...]}, a variant of
+            # P under its own name (its identity), with arguments of its own before the setting's.
+            if isinstance(entry, str):
+                planner, name, planner_args = entry, entry, []
+            elif (isinstance(entry, dict) and {"name", "planner"} <= set(entry) <= {"name", "planner", "args"}
+                  and isinstance(entry["name"], str) and isinstance(entry["planner"], str)
+                  and isinstance(entry.get("args", []), list)):
+                planner, name, planner_args = entry["planner"], entry["name"], [str(a) for a in entry.get("args", [])]
+            else:
+                raise SweepError(f"planner {entry!r}: expected a name or {{name: LABEL, planner: P, args: [...]}}")
             for setting in sweep["settings"]:
                 if not isinstance(setting, dict) or set(setting) - {"label", "args"} or "label" not in setting:
                     raise SweepError(f"setting {setting!r}: expected {{label: L, args: [...]}}")
                 for seed in sweep["seeds"]:
-                    identity = {"problem": problem, "planner": planner, "setting": setting["label"], "seed": seed}
+                    identity = {"problem": problem, "planner": name, "setting": setting["label"], "seed": seed}
                     key = hashlib.sha1(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:16]
                     args = (problem_args + ["--planner", planner, "--seed", str(seed), "--threads", "1",
                                             "--time-limit", str(sweep["time_limit_s"]), "--quiet"]
-                            + [str(a) for a in setting.get("args", [])])
+                            + planner_args + [str(a) for a in setting.get("args", [])])
                     runs.append({"id": key, "identity": identity, "args": args})
     return runs
 

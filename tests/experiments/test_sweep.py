@@ -89,6 +89,24 @@ def main():
         check(missing.returncode == 2 and "cannot start" in missing.stderr, f"missing binary: {missing.stderr}")
         with open(os.path.join(tmp, "missing", "records.jsonl")) as f:
             check(f.read() == "", "a binary that cannot start records nothing")
+        # A planner variant under its own name, with arguments of its own.
+        variant_sweep = os.path.join(tmp, "variant.yaml")
+        with open(variant_sweep, "w") as f:
+            f.write(SWEEP.replace('planners: [cgroups, "ompl:RRTConnect"]',
+                                  'planners: [{name: cgroups-lazy, planner: cgroups, args: [--search, cells, --evaluation, lazy]}]')
+                    .replace("  - {label: broken, args: [--resolution, x]}\n", ""))
+        variant = run("experiments/run_sweep.py", variant_sweep, "--out", os.path.join(tmp, "variant"), "--anthroplan",
+                      binary, "--quiet")
+        check(variant.returncode == 0, f"planner variant: {variant.stderr}")
+        with open(os.path.join(tmp, "variant", "records.jsonl")) as f:
+            v = [json.loads(line) for line in f if line.strip()]
+        check(len(v) == 1 and v[0]["run"]["planner"] == "cgroups-lazy" and v[0]["planner"] == "cgroups"
+              and v[0]["settings"]["evaluation"] == "lazy" and v[0]["status"] == "solved",
+              f"planner variant: {[(r['run'], r.get('status')) for r in v]}")
+        with open(variant_sweep, "w") as f:
+            f.write(SWEEP.replace('planners: [cgroups, "ompl:RRTConnect"]', 'planners: [{name: x, plnner: cgroups}]'))
+        bad_variant = run("experiments/run_sweep.py", variant_sweep, "--out", os.path.join(tmp, "variant"), "--anthroplan", binary)
+        check(bad_variant.returncode == 2 and "plnner" in bad_variant.stderr, f"a mistyped planner entry: {bad_variant.stderr}")
         bad_sweep = os.path.join(tmp, "bad.yaml")
         with open(bad_sweep, "w") as f:
             f.write(SWEEP.replace("seeds:", "seedz:"))
