@@ -1,6 +1,7 @@
 # The quick profile (make experiments): the shipped problems (the paper-groups variant aside) and two
 # MotionBenchMaker Baxter problems,
-# anthroplan against OMPL's RRTConnect and KPIECE1, two seeds, 10 s per run. A few minutes on 2 cores.
+# anthroplan (region search, and the lazy cell search as cgroups-lazy) against OMPL's RRTConnect and KPIECE1,
+# two seeds, 10 s per run. A few minutes on 2 cores.
 format: anthroplan-sweep/1
 name: quick
 time_limit_s: 10
@@ -14,7 +15,11 @@ problems:
   - data/problems/box_reach.yaml
   - data/problems/human48_two_apertures.yaml
   - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 2}
-planners: [cgroups, "ompl:RRTConnect", "ompl:KPIECE1"]
+planners:
+  - cgroups
+  - {name: cgroups-lazy, planner: cgroups, args: [--search, cells, --evaluation, lazy]}
+  - ompl:RRTConnect
+  - ompl:KPIECE1
 settings:
   - {label: default, args: []}
 seeds: [1, 2]
