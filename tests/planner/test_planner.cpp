@@ -223,6 +223,14 @@ TEST(Planner, ThePapersThirteenGroupSchemeFromAGroupsFile) {
   EXPECT_EQ(r.groups[12].spec.dofs, std::vector<int>{p.figure->find_dof("head_tilt")});
 }
 
+/// Adds an axis-aligned box obstacle to the problem's scene.
+void add_box(Problem& p, const char* id, const Vec3& centre, const Vec3& size) {
+  Obstacle o;
+  o.id = id;
+  o.shapes.push_back({Shape::box(size), pose_from_xyz_rpy(centre, Vec3::Zero())});
+  p.scene.environment.obstacles.push_back(o);
+}
+
 /// A mobile base (a 0.3 m box) carrying a disc of radius 0.35 m on a vertical arm joint, to cross from x = -2 to
 /// x = 2 past a block with two corridors: the straight north one (0.4 m wide: the base fits, the disc does
 /// not) and a detour through the south one (1.6 m wide).
@@ -242,12 +250,7 @@ Problem two_corridor_problem(const TempDir& dir) {
   p.figure_source.base.y_lo = -2.3;
   p.figure_source.base.y_hi = 1.1;
   p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
-  auto wall = [&](const char* id, Vec3 centre, Vec3 size) {
-    Obstacle o;
-    o.id = id;
-    o.shapes.push_back({Shape::box(size), pose_from_xyz_rpy(centre, Vec3::Zero())});
-    p.scene.environment.obstacles.push_back(o);
-  };
+  auto wall = [&](const char* id, Vec3 centre, Vec3 size) { add_box(p, id, centre, size); };
   wall("block", {0, 0, 0.5}, {2, 0.8, 1});
   wall("north_wall", {0, 0.9, 0.5}, {2, 0.2, 1});
   wall("south_wall", {0, -2.1, 0.5}, {2, 0.2, 1});
@@ -268,12 +271,7 @@ Problem overhang_problem(const TempDir& dir) {
   p.figure_source.base.y_hi = 2.3;
   p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
   p.scene.environment.obstacles.clear();
-  auto wall = [&](const char* id, Vec3 centre, Vec3 size) {
-    Obstacle o;
-    o.id = id;
-    o.shapes.push_back({Shape::box(size), pose_from_xyz_rpy(centre, Vec3::Zero())});
-    p.scene.environment.obstacles.push_back(o);
-  };
+  auto wall = [&](const char* id, Vec3 centre, Vec3 size) { add_box(p, id, centre, size); };
   wall("block", {0, 0, 0.5}, {2, 0.8, 1});
   wall("north_wall", {0, 2.1, 0.5}, {2, 0.2, 1});
   wall("south_wall", {0, -2.1, 0.5}, {2, 0.2, 1});
