@@ -582,12 +582,7 @@ def box_figure(records, group_of, order, panels, title, provenance_text):
                 for l in labels]
         if logy:
             data = [[v for v in d if v > 0] for d in data]
-        pos = [i + 1 for i, d in enumerate(data) if d]
-        if pos:
-            ax.boxplot([d for d in data if d], positions=pos, widths=0.55, showfliers=False,
-                       medianprops={"color": "tab:red"})
-        for i, d in enumerate(data):
-            ax.plot([i + 1] * len(d), d, linestyle="none", marker=".", markersize=3, color="tab:blue", alpha=0.5)
+        box_with_points(ax, data)
         ax.set_xticks(range(1, len(labels) + 1))
         ax.set_xticklabels(labels, rotation=30, ha="right")
         ax.set_xlim(0.4, len(labels) + 0.6)
@@ -599,3 +594,19 @@ def box_figure(records, group_of, order, panels, title, provenance_text):
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     add_provenance(fig, provenance_text)
     return fig
+
+
+def backtracks_cell(runs):
+    """The backtracks of the runs: their sum, and in brackets how many runs backtracked at all."""
+    return Cell(f"{sum(get(r, 'counts.backtracks', 0) for r in runs)} "
+                f"({sum(1 for r in runs if get(r, 'counts.backtracks', 0) > 0)})")
+
+
+def box_with_points(ax, data):
+    """Box plots (no fliers, red medians) at positions 1..len(data), each run's value a dot over them."""
+    pos = [i + 1 for i, d in enumerate(data) if d]
+    if pos:
+        ax.boxplot([d for d in data if d], positions=pos, widths=0.55, showfliers=False,
+                   medianprops={"color": "tab:red"})
+    for i, d in enumerate(data):
+        ax.plot([i + 1] * len(d), d, linestyle="none", marker=".", markersize=3, color="tab:blue", alpha=0.5)

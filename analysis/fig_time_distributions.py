@@ -10,8 +10,8 @@ import math
 import os
 import sys
 
-from ablation_common import (add_provenance, figure_main_args, load_or_exit, log_axis, provenance, pyplot, save_figure,
-                             succeeded, time_to_solution)
+from ablation_common import (add_provenance, box_with_points, figure_main_args, load_or_exit, log_axis, provenance,
+                             pyplot, save_figure, succeeded, time_to_solution)
 
 ORDERS = {"grouping": ("1", "2", "3"), "clearance": ("0", "1", "2", "3", "4"),
           "smoothing": ("none", "shortcut", "nlopt", "ompl"), "parameter": ("nontemporal", "temporal"),
@@ -35,12 +35,7 @@ def main(argv=None):
         labels += sorted({key(r) for _, r in records} - set(labels))
         data = [[time_to_solution(r) for _, r in records if key(r) == l and succeeded(r)] for l in labels]
         runs = [sum(1 for _, r in records if key(r) == l) for l in labels]
-        pos = [i + 1 for i, d in enumerate(data) if d]
-        if pos:
-            ax.boxplot([d for d in data if d], positions=pos, widths=0.55, showfliers=False,
-                       medianprops={"color": "tab:red"})
-        for i, d in enumerate(data):
-            ax.plot([i + 1] * len(d), d, linestyle="none", marker=".", markersize=3, color="tab:blue", alpha=0.5)
+        box_with_points(ax, data)
         ax.set_xticks(range(1, len(labels) + 1))
         ax.set_xticklabels([f"{l} ({len(d)}/{n})" for l, d, n in zip(labels, data, runs)], rotation=30,
                            ha="right", fontsize=6)

@@ -9,8 +9,8 @@ minimum clearance (mm), backtracks, local repairs. Median [interquartile range] 
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Cell, Table, by_setting, get, standard_columns,
-                             succeeded, table_main)
+from ablation_common import (Cell, STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, get,
+                             standard_columns, succeeded, table_main)
 
 BASELINE = "right-left-head"
 ORDER = ("right-left-head", "left-right-head", "head-right-left")
@@ -22,8 +22,7 @@ def build(records):
         counted = [r for r in rs if r.get("counts")]
         ok = [r for r in rs if succeeded(r)]
         rows.append([label] + standard_columns(rs, records, label, BASELINE) +
-                    [Cell(f"{sum(get(r, 'counts.backtracks', 0) for r in counted)} "
-                          f"({sum(1 for r in counted if get(r, 'counts.backtracks', 0) > 0)})"),
+                    [backtracks_cell(counted),
                      Cell(f"{sum(get(r, 'metrics.repairs', 0) for r in ok)} "
                           f"({sum(1 for r in ok if get(r, 'metrics.repairs', 0) > 0)})")])
     header = ["branch order"] + STANDARD_HEADER + ["backtracks", "repairs"]

@@ -11,8 +11,8 @@ Cspace cells classified, collision checks, backtracks. Median [interquartile ran
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Cell, Table, by_setting, count, get, standard_columns,
-                             stat_cell, succeeded, table_main)
+from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
+                             standard_columns, stat_cell, succeeded, table_main)
 
 BASELINE = "2"
 ORDER = ("1", "2", "3")
@@ -27,8 +27,7 @@ def build(records):
                     [stat_cell([get(r, "metrics.smoothness") for r in ok]),
                      stat_cell([get(r, "counts.cells") for r in counted], count),
                      stat_cell([get(r, "counts.collision_checks") for r in counted], count),
-                     Cell(f"{sum(get(r, 'counts.backtracks', 0) for r in counted)} "
-                          f"({sum(1 for r in counted if get(r, 'counts.backtracks', 0) > 0)})")])
+                     backtracks_cell(counted)])
     header = ["joints per group"] + STANDARD_HEADER + ["smoothness", "cells", "collision checks", "backtracks"]
     note = (STANDARD_NOTE + " Baseline: 2 joints per group (the default). smoothness: squared second differences at "
             "uniform time. cells (classified), collision checks: over every run that reports them; backtracks: the "

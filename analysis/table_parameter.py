@@ -10,8 +10,8 @@ classified. Median [interquartile range] (analysis/ablation_common.py).
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Cell, Table, by_setting, count, get, raw_metric,
-                             standard_columns, stat_cell, succeeded, table_main)
+from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
+                             raw_metric, standard_columns, stat_cell, succeeded, table_main)
 
 BASELINE = "nontemporal"
 ORDER = ("nontemporal", "temporal")
@@ -24,8 +24,7 @@ def build(records):
         counted = [r for r in rs if r.get("counts")]
         rows.append([label] + standard_columns(rs, records, label, BASELINE) +
                     [stat_cell([raw_metric(r, "reversals") for r in ok], count),
-                     Cell(f"{sum(get(r, 'counts.backtracks', 0) for r in counted)} "
-                          f"({sum(1 for r in counted if get(r, 'counts.backtracks', 0) > 0)})"),
+                     backtracks_cell(counted),
                      stat_cell([get(r, "counts.cells") for r in counted], count)])
     header = ["parameter"] + STANDARD_HEADER + ["planner reversals", "backtracks", "cells"]
     note = (STANDARD_NOTE + " Baseline: nontemporal (the default). planner reversals: direction reversals of the "
