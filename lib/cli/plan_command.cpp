@@ -39,6 +39,8 @@ const char* kHelp =
     "  --first-group-linkage L    what the base group checks (the paper's Figure 3): own_links (default),\n"
     "                             full_torso, upright_thickness, minimum_dimension\n"
     "  --lookahead on|off         also check later groups' links on their straight start-goal line (default on)\n"
+    "  --lookahead-budget F       a lookahead guess gives up after classifying this fraction of its grid (at\n"
+    "                             least 2,048 cells); 0: no budget (default 0)\n"
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
@@ -120,6 +122,11 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--first-group-linkage") {
         settings.first_group_linkage = parse_first_group_linkage(value());
       } else if (a == "--lookahead") settings.lookahead = on_off(a, value());
+      else if (a == "--lookahead-budget") {
+        settings.lookahead_cell_fraction = option_double(a, value());
+        if (!(settings.lookahead_cell_fraction >= 0 && settings.lookahead_cell_fraction <= 1))
+          throw std::invalid_argument("--lookahead-budget expects a fraction in [0, 1]");
+      }
       else if (a == "--repair") settings.repair = on_off(a, value());
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
       else if (a == "--backtracks") settings.backtrack_budget = option_int(a, value());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -20,7 +21,15 @@ class Admissibility {
       : grid_(grid), test_(test), lazy_(lazy), c_(c), start_(grid.coords(start)), goal_(grid.coords(goal)),
         memo_(lazy ? grid.cell_count() : 0, 0) {}
 
+  /// Cells beyond the budget (classified cells, 0: none) are not admissible; exhausted() says it happened.
+  void set_budget(int64_t max_classified) { budget_ = max_classified; }
+  bool exhausted() const { return exhausted_; }
+
   bool operator()(int64_t cell) {
+    if (budget_ > 0 && grid_.state(cell) == 0 && grid_.classified() >= budget_) {
+      exhausted_ = true;
+      return false;
+    }
     if (grid_.forbidden(cell, test_)) return false;
     const std::vector<int> x = grid_.coords(cell);
     // Near the ends the path may come as close as the start or goal themselves.
@@ -29,7 +38,8 @@ class Admissibility {
     if (!lazy_) return grid_.clearance_sq(cell) > static_cast<double>(c_) * c_;
     if (memo_[cell]) return memo_[cell] == 1;
     // No forbidden cell within Euclidean distance c (cells beyond the grid count as free), as the
-    // distance transform would say.
+    // distance transform would say. (Within a budget, a neighbour it cannot classify makes the cell
+    // inadmissible, unmemoized.)
     bool ok = true;
     std::vector<int> y(x.size());
     const int n = grid_.dims();
@@ -42,7 +52,14 @@ class Admissibility {
         r2 += static_cast<int64_t>(offset[a]) * offset[a];
         inside = inside && y[a] >= 0 && y[a] < grid_.axes()[a].cells;
       }
-      if (inside && r2 <= static_cast<int64_t>(c_) * c_ && grid_.forbidden(grid_.index(y), test_)) ok = false;
+      if (inside && r2 <= static_cast<int64_t>(c_) * c_) {
+        const int64_t k = grid_.index(y);
+        if (budget_ > 0 && grid_.state(k) == 0 && grid_.classified() >= budget_) {
+          exhausted_ = true;
+          return false;
+        }
+        if (grid_.forbidden(k, test_)) ok = false;
+      }
       int a = n - 1;
       while (a >= 0 && ++offset[a] > c_) offset[a--] = -c_;
       if (a < 0) break;
@@ -63,60 +80,95 @@ class Admissibility {
   int c_;
   std::vector<int> start_, goal_;
   std::vector<uint8_t> memo_;
+  int64_t budget_ = 0;
+  bool exhausted_ = false;
 };
 
-/// Face neighbours of a cell (2 per axis), in a fixed order; `temporal` drops the step back along axis 0.
-void neighbours(const CspaceGrid& grid, int64_t cell, bool temporal, std::vector<int64_t>& out) {
+/// Face neighbours of a cell (2 per axis), in a fixed order. `temporal` +1 keeps axis 0 from decreasing
+/// (a forward step), -1 from increasing (a step back along a forward path); 0 allows both.
+void neighbours(const CspaceGrid& grid, int64_t cell, int temporal, std::vector<int64_t>& out) {
   out.clear();
   const std::vector<int> x = grid.coords(cell);
   for (int a = 0; a < grid.dims(); ++a) {
-    if (x[a] > 0 && !(temporal && a == 0)) out.push_back(cell - grid.stride(a));
-    if (x[a] + 1 < grid.axes()[a].cells) out.push_back(cell + grid.stride(a));
+    if (x[a] > 0 && !(temporal > 0 && a == 0)) out.push_back(cell - grid.stride(a));
+    if (x[a] + 1 < grid.axes()[a].cells && !(temporal < 0 && a == 0)) out.push_back(cell + grid.stride(a));
   }
 }
 
-/// A* over cells. `allowed` says which cells may be entered; `step_cost` the cost of entering a cell (>= 1).
-/// Heuristic: Manhattan distance in cells (consistent with unit steps). Ties broken by cell index.
+/// Bidirectional A* over cells: one search from the start towards the goal, one from the goal back towards
+/// the start, each step expanding the side with the smaller open list (so that a side enclosed in a small
+/// component runs dry, and the search fails, after classifying little more than that component).
+/// `allowed` says which cells may be entered (the start and goal always may); `step_cost` the cost of
+/// entering a cell (>= 1). Heuristics: Manhattan distance in cells to the other end (consistent with costs
+/// >= 1). Returns a least-cost path (stopping when either side's least f reaches the best meeting cost); ties
+/// broken by f, then depth, then cell index, so the path is deterministic.
 template <class Allowed, class StepCost>
 std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t goal, bool temporal, Allowed allowed,
                                 StepCost step_cost) {
-  const std::vector<int> g = grid.coords(goal);
-  auto h = [&](int64_t c) {
-    const std::vector<int> x = grid.coords(c);
-    double s = 0;
-    for (int a = 0; a < grid.dims(); ++a) s += std::abs(x[a] - g[a]);
-    return s;
+  if (start == goal) return {start};
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Side {
+    std::vector<int> target;
+    std::vector<double> g;
+    std::vector<int64_t> parent;
+    using Entry = std::tuple<double, double, int64_t>;  // f, -g (prefer deeper), cell
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    int direction;  // +1 forward, -1 backward (for the temporal constraint)
   };
-  using Entry = std::tuple<double, double, int64_t>;  // f, -g (prefer deeper), cell
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  std::map<int64_t, double> best;
-  std::map<int64_t, int64_t> parent;
-  best[start] = 0;
-  open.emplace(h(start), 0.0, start);
+  auto h = [&](const Side& side, int64_t c) {
+    const std::vector<int> x = grid.coords(c);
+    double sum = 0;
+    for (int a = 0; a < grid.dims(); ++a) sum += std::abs(x[a] - side.target[a]);
+    return sum;
+  };
+  const size_t n = static_cast<size_t>(grid.cell_count());
+  Side fwd{grid.coords(goal), std::vector<double>(n, kInf), std::vector<int64_t>(n, -1), {}, +1};
+  Side bwd{grid.coords(start), std::vector<double>(n, kInf), std::vector<int64_t>(n, -1), {}, -1};
+  fwd.g[start] = 0;
+  fwd.open.emplace(h(fwd, start), 0.0, start);
+  bwd.g[goal] = 0;
+  bwd.open.emplace(h(bwd, goal), 0.0, goal);
+  double best = kInf;
+  int64_t meet = -1;
   std::vector<int64_t> nb;
-  while (!open.empty()) {
-    const auto [f, neg_g, c] = open.top();
-    open.pop();
-    const double gc = -neg_g;
-    if (gc > best[c]) continue;
-    if (c == goal) {
-      std::vector<int64_t> path{goal};
-      while (path.back() != start) path.push_back(parent[path.back()]);
-      std::reverse(path.begin(), path.end());
-      return path;
+  auto top_f = [](Side& side) {  // least f among live entries (stale ones dropped)
+    while (!side.open.empty()) {
+      const auto [f, neg_g, c] = side.open.top();
+      if (-neg_g <= side.g[c]) return f;
+      side.open.pop();
     }
-    neighbours(grid, c, temporal, nb);
-    for (int64_t n : nb) {
-      if (!allowed(n)) continue;
-      const double gn = gc + step_cost(n);
-      auto it = best.find(n);
-      if (it != best.end() && it->second <= gn) continue;
-      best[n] = gn;
-      parent[n] = c;
-      open.emplace(gn + h(n), -gn, n);
+    return kInf;
+  };
+  while (true) {
+    const double ff = top_f(fwd), fb = top_f(bwd);
+    if (ff == kInf || fb == kInf || std::max(ff, fb) >= best) break;
+    Side& side = fwd.open.size() <= bwd.open.size() ? fwd : bwd;
+    Side& other = &side == &fwd ? bwd : fwd;
+    const auto [f, neg_g, c] = side.open.top();
+    side.open.pop();
+    const double gc = -neg_g;
+    neighbours(grid, c, temporal ? side.direction : 0, nb);
+    for (int64_t m : nb) {
+      // The cell entered along the forward path: m going forward, c going backward.
+      const bool end = m == start || m == goal;
+      if (!end && !allowed(m)) continue;
+      const double gm = gc + step_cost(side.direction > 0 ? m : c);
+      if (gm >= side.g[m]) continue;
+      side.g[m] = gm;
+      side.parent[m] = c;
+      side.open.emplace(gm + h(side, m), -gm, m);
+      if (other.g[m] < kInf && gm + other.g[m] < best) {
+        best = gm + other.g[m];
+        meet = m;
+      }
     }
   }
-  return {};
+  if (meet < 0) return {};
+  std::vector<int64_t> path{meet};
+  while (path.back() != start) path.push_back(fwd.parent[path.back()]);
+  std::reverse(path.begin(), path.end());
+  while (path.back() != goal) path.push_back(bwd.parent[path.back()]);
+  return path;
 }
 
 /// Regions after Lozano-Perez: maximal runs of admissible cells along the last axis (intervals), merged
@@ -353,6 +405,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
   }
   for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
     Admissibility admissible_at_clearance(grid, forbidden, lazy, c, s, g);
+    if (lazy) admissible_at_clearance.set_budget(settings.max_classified_cells);
     auto admissible = [&](int64_t cell) { return (avoided.empty() || !avoided[cell]) && admissible_at_clearance(cell); };
     std::vector<int64_t> cells;
     if (settings.search == GroupSearchSettings::Search::cells || temporal) {
@@ -411,6 +464,10 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       result.found = true;
       result.clearance_cells_used = c;
       result.path = to_points(grid, cells, start, goal);
+      return result;
+    }
+    if (admissible_at_clearance.exhausted()) {
+      result.failure = "cell budget of " + std::to_string(settings.max_classified_cells) + " cells spent at " + res.str();
       return result;
     }
   }

@@ -30,6 +30,9 @@ struct GroupSearchSettings {
   /// admissible, except near the start and goal cells. Empty: none.
   std::vector<std::vector<double>> avoid_path;
   int avoid_radius_cells = 4;
+  /// Lazy evaluation only: the search gives up (failure "cell budget ... spent") once the grid holds this
+  /// many classified cells. 0: no budget. For guesses that are cheap to abandon (the planner's lookahead).
+  int64_t max_classified_cells = 0;
 };
 
 struct GroupSearchResult {

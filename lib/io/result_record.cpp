@@ -67,6 +67,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("backtrack_budget").value(settings.backtrack_budget);
   j.key("first_group_linkage").value(first_group_linkage_name(settings.first_group_linkage));
   j.key("lookahead").value(settings.lookahead);
+  j.key("lookahead_budget").value(settings.lookahead_cell_fraction);
   j.key("repair").value(settings.repair);
   j.key("block_classification").value(settings.block_classification);
   j.key("playback_step").value(settings.playback_step);

@@ -338,6 +338,7 @@ class Planner {
     constexpr int kPoseModes = 3;
     // Per lookahead mode: as set; more clearance; the other search; no clearance; away from its last path.
     constexpr int kPerMode = 5;
+    constexpr int64_t kMinLookaheadCells = 2048;  // small grids: a lookahead guess may classify them whole
     const int kVariants = settings_.lookahead ? 2 * kPerMode : kPerMode;
     // Each group's last path found, for the variant that keeps away from it.
     std::vector<std::vector<std::vector<double>>> last_path(n);
@@ -365,6 +366,10 @@ class Planner {
       // found no path; the clearance and search variants above mostly find the same way again.
       if (v == 4) s.avoid_path = last_path[k];
       CspaceGrid grid(axes_of(g));
+      if (lookahead && settings_.lookahead_cell_fraction > 0)
+        s.max_classified_cells = std::max<int64_t>(
+            kMinLookaheadCells,
+            static_cast<int64_t>(std::ceil(settings_.lookahead_cell_fraction * static_cast<double>(grid.cell_count()))));
       std::vector<double> from, to;
       if (g.has_parameter) {
         from.push_back(0.0);
@@ -443,7 +448,23 @@ class Planner {
         // (The motion bound is of the planning world: not for a linkage's own world.)
         const bool blocks = settings_.block_classification && &checker == &world_;
         s.keep_decomposition = static_cast<bool>(settings_.on_group_search);
-        found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
+        // An eager lookahead guess is first probed by a lazy cell search (within the guess' budget) at
+        // clearance 0: a guess that fails then costs what the bidirectional search classifies before one
+        // side runs dry, not a whole grid. The probe's cells stay classified for the eager search, which runs
+        // only when the probe found a way.
+        const bool lazy = s.search == GroupSearchSettings::Search::cells &&
+                          s.evaluation == GroupSearchSettings::Evaluation::lazy;
+        bool probe_failed = false;
+        if (!lazy && lookahead) {
+          GroupSearchSettings probe = s;
+          probe.search = GroupSearchSettings::Search::cells;
+          probe.evaluation = GroupSearchSettings::Evaluation::lazy;
+          probe.clearance_cells = 0;
+          probe.keep_decomposition = false;
+          found = search_group(grid, from, to, forbidden, probe);
+          probe_failed = !found.found;
+        }
+        if (!probe_failed) found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
         if (settings_.on_group_search)
           settings_.on_group_search(GroupSnapshot{k, &g, &grid, &found, lookahead,
                                                   s.search == GroupSearchSettings::Search::regions ? "regions" : "cells"});
@@ -499,6 +520,10 @@ class Planner {
       // to 0, and both searches see the same connectivity. So backtrack: the nearest earlier group with a
       // variant left re-plans and the later ones start over. A first group that does not move has no other path.
       if (lookahead) {
+        if (settings_.progress)
+          settings_.progress("group " + std::to_string(k) + ": no path with the later joints " +
+                             (pose_mode[k] == 0 ? "moving" : pose_mode[k] == 1 ? "at their goal" : "at their start") +
+                             " (" + std::to_string(grid.classified()) + " cells classified): " + found.failure);
         if (pose_mode[k] < kPoseModes - 1) ++pose_mode[k];  // the later joints held at their goal, then at their start
         else variant[k] = kVariants / 2;
         continue;

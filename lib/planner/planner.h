@@ -49,6 +49,9 @@ struct PlannerSettings {
   /// line from start to goal at the preceding parameter, so that (say) the wrist's path leaves room for the
   /// hand. Groups that find no path this way are retried without it (a backtracking variant).
   bool lookahead = true;
+  /// A lookahead guess gives up once it has classified this fraction of its group's grid (at least 2,048
+  /// cells) with lazy evaluation, or in the lazy probe that precedes an eager search. 0: no budget.
+  double lookahead_cell_fraction = 0.0;
   /// Beyond the paper: a group that finds no path within the backtracking budget takes its straight-line
   /// motion, and the certificate's local repair (local_repair.h) fixes the collisions of the whole-body
   /// trajectory; without it such a problem is unsolved.

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "core/rng.h"
 #include "cspace/group_search.h"
 
 namespace anthroplan {
@@ -118,6 +119,116 @@ TEST(GroupSearch, EagerAndLazyCellSearchGiveTheSamePathAndLazyClassifiesFewerCel
   EXPECT_EQ(eager.clearance_cells_used, lazy.clearance_cells_used);
   EXPECT_LT(lazy_grid.classified(), eager_grid.classified());
   EXPECT_EQ(eager_grid.classified(), eager_grid.cell_count());
+}
+
+/// Steps between cells along a path of cell centres (the search's points differ along one axis at a time).
+int path_steps(const CspaceGrid& grid, const std::vector<std::vector<double>>& path) {
+  int steps = 0;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const auto a = grid.coords(grid.cell_of(path[i - 1])), b = grid.coords(grid.cell_of(path[i]));
+    for (int k = 0; k < grid.dims(); ++k) steps += std::abs(a[k] - b[k]);
+  }
+  return steps;
+}
+
+/// Breadth-first distance in face steps between two cells over free cells; -1 when unreachable.
+int bfs_steps(const CspaceGrid& grid, int64_t from, int64_t to, const CellTest& test) {
+  std::vector<int> dist(grid.cell_count(), -1);
+  std::vector<int64_t> queue{from};
+  dist[from] = 0;
+  for (size_t i = 0; i < queue.size(); ++i) {
+    const int64_t c = queue[i];
+    if (c == to) return dist[c];
+    const auto x = grid.coords(c);
+    for (int a = 0; a < grid.dims(); ++a)
+      for (int d : {-1, 1}) {
+        if (x[a] + d < 0 || x[a] + d >= grid.axes()[a].cells) continue;
+        const int64_t n = c + d * grid.stride(a);
+        if (dist[n] >= 0 || (n != to && test(grid.centre(n)))) continue;
+        dist[n] = dist[c] + 1;
+        queue.push_back(n);
+      }
+  }
+  return -1;
+}
+
+TEST(GroupSearch, CellSearchFindsAShortestPathOrNoneOnRandomMaps) {
+  Rng rng(11);
+  int found = 0, unreachable = 0;
+  for (int map = 0; map < 40; ++map) {
+    const int dims = 2 + map % 2, n = dims == 2 ? 24 : 12;
+    std::vector<GridAxis> axes(dims, GridAxis{0, 1, n});
+    CspaceGrid grid(axes);
+    // Random obstacles (a fixed table per map), with the start and goal cells free.
+    std::vector<char> blocked(grid.cell_count());
+    const double density = 0.2 + 0.2 * rng.uniform();
+    for (auto& b : blocked) b = rng.uniform() < density;
+    const int64_t s = static_cast<int64_t>(rng.uniform() * grid.cell_count());
+    int64_t g = static_cast<int64_t>(rng.uniform() * grid.cell_count());
+    if (g == s) g = (s + 1) % grid.cell_count();
+    blocked[s] = blocked[g] = 0;
+    const CellTest test = [&](const std::vector<double>& p) { return blocked[grid.cell_of(p)] != 0; };
+    GroupSearchSettings settings;
+    settings.search = GroupSearchSettings::Search::cells;
+    settings.evaluation = map % 4 < 2 ? GroupSearchSettings::Evaluation::eager : GroupSearchSettings::Evaluation::lazy;
+    settings.clearance_cells = 0;
+    const GroupSearchResult r = search_group(grid, grid.centre(s), grid.centre(g), test, settings);
+    const int shortest = bfs_steps(grid, s, g, test);
+    ASSERT_EQ(r.found, shortest >= 0) << "map " << map << ": " << r.failure;
+    if (!r.found) {
+      ++unreachable;
+      continue;
+    }
+    ++found;
+    EXPECT_EQ(path_steps(grid, r.path), shortest) << "map " << map;
+    expect_path_free(grid, r, test);
+  }
+  EXPECT_GT(found, 10);
+  EXPECT_GT(unreachable, 3);
+}
+
+TEST(GroupSearch, AnEnclosedGoalFailsAfterClassifyingLittleMoreThanItsEnclosure) {
+  // A 32^3 grid, free but for a closed shell of cells around a 3^3 pocket that holds the goal.
+  CspaceGrid grid({{0, 1, 32}, {0, 1, 32}, {0, 1, 32}});
+  const CellTest shell = [&](const std::vector<double>& p) {
+    const auto x = grid.coords(grid.cell_of(p));
+    int outside = 0, on = 0;
+    for (int a = 0; a < 3; ++a) {
+      outside += x[a] < 19 || x[a] > 23;
+      on += x[a] == 19 || x[a] == 23;
+    }
+    return outside == 0 && on > 0;
+  };
+  GroupSearchSettings s;
+  s.search = GroupSearchSettings::Search::cells;
+  s.evaluation = GroupSearchSettings::Evaluation::lazy;
+  const GroupSearchResult r = search_group(grid, grid.centre(grid.index({2, 2, 2})), grid.centre(grid.index({21, 21, 21})), shell, s);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.failure.find("goal region unreachable"), std::string::npos);
+  // The pocket (27 cells) and its shell (98) are all the goal's side can reach; the start's side is expanded
+  // no further than that, for each clearance tried.
+  EXPECT_LT(grid.classified(), 1500) << "of " << grid.cell_count();
+}
+
+TEST(GroupSearch, ALazySearchWithinACellBudgetGivesUpAndSaysSo) {
+  const CellTest test = wall_with_gap(0.6, 0.8);
+  GroupSearchSettings s;
+  s.search = GroupSearchSettings::Search::cells;
+  s.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.max_classified_cells = 60;
+  CspaceGrid grid = grid2(40);
+  const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, test, s);
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.failure.find("cell budget of 60 cells spent"), std::string::npos) << r.failure;
+  EXPECT_LE(grid.classified(), 60);
+  s.max_classified_cells = 1600;  // the whole grid: the budget does not bind, and the path is the unbudgeted one
+  CspaceGrid again = grid2(40);
+  const GroupSearchResult budgeted = search_group(again, {0.1, 0.1}, {0.9, 0.1}, test, s);
+  s.max_classified_cells = 0;
+  CspaceGrid free_grid = grid2(40);
+  const GroupSearchResult unbudgeted = search_group(free_grid, {0.1, 0.1}, {0.9, 0.1}, test, s);
+  ASSERT_TRUE(unbudgeted.found);
+  EXPECT_EQ(budgeted.path, unbudgeted.path);
 }
 
 TEST(GroupSearch, ThreadCountDoesNotChangeTheResult) {
