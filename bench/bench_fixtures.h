@@ -15,6 +15,8 @@ struct Scenario {
   std::unique_ptr<CollisionWorld> world;
   std::vector<Eigen::VectorXd> random;  ///< uniform in the joint limits
   std::vector<Eigen::VectorXd> valid;   ///< uniform, kept when collision-free (exact)
+  /// The full query's two halves: every link against the environment; every self pair.
+  CollisionQuery environment_only, self_only;
 };
 
 inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
@@ -22,6 +24,8 @@ inline Scenario make_scenario(Problem problem, int count, uint64_t seed) {
   s.problem = std::move(problem);
   s.world = std::make_unique<CollisionWorld>(*s.problem.figure, s.problem.scene.environment, s.problem.scene.allowed);
   s.world->prepare();
+  s.environment_only = s.world->make_query(s.world->full_query().environment_links(), {});
+  s.self_only = s.world->make_query({}, s.world->full_query().self_pairs());
   Rng rng(seed);
   FigureState state;
   while (static_cast<int>(s.random.size()) < count || static_cast<int>(s.valid.size()) < count) {

@@ -24,7 +24,7 @@ Scenario& human() {
   return s;
 }
 
-enum class Mode { fast, exact, conservative, kinematics };
+enum class Mode { fast, exact, conservative, kinematics, fast_environment, fast_self };
 
 void run(benchmark::State& st, Scenario& s, bool valid_only, Mode mode) {
   const auto& qs = valid_only ? s.valid : s.random;
@@ -40,6 +40,8 @@ void run(benchmark::State& st, Scenario& s, bool valid_only, Mode mode) {
       case Mode::exact: hit = s.world->in_collision_exact(state, s.world->full_query()); break;
       case Mode::conservative: hit = s.world->maybe_in_collision(state, s.world->full_query()); break;
       case Mode::kinematics: hit = state.X_WB.empty(); break;
+      case Mode::fast_environment: hit = s.world->in_collision(state, s.environment_only); break;
+      case Mode::fast_self: hit = s.world->in_collision(state, s.self_only); break;
     }
     collisions += hit;
     benchmark::DoNotOptimize(hit);
@@ -56,11 +58,15 @@ ANTHROPLAN_BENCH(BM_Baxter_Kinematics, baxter, false, Mode::kinematics);
 ANTHROPLAN_BENCH(BM_Baxter_Fast_Random, baxter, false, Mode::fast);
 ANTHROPLAN_BENCH(BM_Baxter_Fast_Valid, baxter, true, Mode::fast);
 ANTHROPLAN_BENCH(BM_Baxter_Conservative_Valid, baxter, true, Mode::conservative);
+ANTHROPLAN_BENCH(BM_Baxter_FastEnvironmentOnly_Valid, baxter, true, Mode::fast_environment);
+ANTHROPLAN_BENCH(BM_Baxter_FastSelfOnly_Valid, baxter, true, Mode::fast_self);
 ANTHROPLAN_BENCH(BM_Baxter_Exact_Random, baxter, false, Mode::exact);
 ANTHROPLAN_BENCH(BM_Baxter_Exact_Valid, baxter, true, Mode::exact);
 ANTHROPLAN_BENCH(BM_Human_Kinematics, human, false, Mode::kinematics);
 ANTHROPLAN_BENCH(BM_Human_Fast_Random, human, false, Mode::fast);
 ANTHROPLAN_BENCH(BM_Human_Fast_Valid, human, true, Mode::fast);
+ANTHROPLAN_BENCH(BM_Human_FastEnvironmentOnly_Valid, human, true, Mode::fast_environment);
+ANTHROPLAN_BENCH(BM_Human_FastSelfOnly_Valid, human, true, Mode::fast_self);
 ANTHROPLAN_BENCH(BM_Human_Exact_Random, human, false, Mode::exact);
 ANTHROPLAN_BENCH(BM_Human_Exact_Valid, human, true, Mode::exact);
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <queue>
 
+#include "collision/hull_separation.h"
 #include "geometry/exact_geometry.h"
 
 namespace anthroplan {
@@ -15,6 +16,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Added to both ends of a clearance interval for the rounding of transformed coordinates.
 constexpr double kClearanceSlack_m = 1e-7;
+/// A separating plane proves two links apart when they lie at least this far from it, which covers the
+/// rounding of posed coordinates (the exact test sees the polyhedra posed with the same poses).
+constexpr double kSeparationMargin_m = 1e-9;
 
 double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0).norm(); }
 
@@ -293,6 +297,11 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   });
 }
 
+bool CollisionWorld::link_pair_hulls_apart(const FigureState& state, int a, int b) const {
+  return hulls_apart(links_[a].hull_B, state.X_WB[figure_.links()[a].body], links_[b].hull_B,
+                     state.X_WB[figure_.links()[b].body], kSeparationMargin_m);
+}
+
 bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {
   if (link_has_allowed_obstacle_[link]) return false;  // the field holds every obstacle
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
@@ -347,7 +356,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
       const Sphere& lb = links_[group.link].bound_B;
       if (other_field.clear_of(transform_point(X_OM, lb.center), lb.radius)) continue;
       for (int b : group.others) {
-        if (link_pair_conservative(state, group.link, b)) continue;
+        if (link_pair_conservative(state, group.link, b) || link_pair_hulls_apart(state, group.link, b)) continue;
         if (!fallback || link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link)) return true;
         fallbacks_.fetch_add(1, std::memory_order_relaxed);
         if (link_pair_exact(state, group.link, b)) return true;

@@ -168,6 +168,8 @@ class CollisionWorld {
   /// vertices stay outside of while they move by the margins.
   bool link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
+  /// A plane separates the two links' convex hulls (collision/hull_separation.h).
+  bool link_pair_hulls_apart(const FigureState& state, int a, int b) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
   bool link_env_certain(const FigureState& state, int link) const;

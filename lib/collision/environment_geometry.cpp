@@ -375,12 +375,36 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
       f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
       return;
     }
+    // Only pieces within cap of some node matter. When those are all closed-form boxes, each node's value is
+    // computed from them alone: the same value signed_distance gives (it is a minimum over pieces, and a
+    // farther piece neither is nearer than cap nor holds the node), without scanning every piece.
+    std::vector<int> near_boxes;
+    bool near_mesh = false;
+    for (size_t i = 0; i < pieces_.size() && !near_mesh; ++i) {
+      if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
+      if (pieces_[i].is_box) near_boxes.push_back(static_cast<int>(i));
+      else near_mesh = true;
+    }
+    const double cap = settings_.cap_m;
+    auto value_at = [&](const Vec3& p) {
+      if (near_mesh) return std::clamp(signed_distance(p, cap), -cap, cap);
+      bool in = false;
+      double best_sq = std::numeric_limits<double>::infinity();
+      for (int b : near_boxes) {
+        const ObstaclePiece& piece = pieces_[b];
+        in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
+        Vec3 c;
+        best_sq = std::min(best_sq, box_surface_closest(piece, p, c));
+      }
+      if (!(best_sq <= cap * cap)) return in ? -cap : cap;
+      const double d = std::sqrt(best_sq);
+      return in ? -d : d;
+    };
     for (int k = 0; k < B; ++k)
       for (int j = 0; j < B; ++j)
         for (int i = 0; i < B; ++i) {
           const Vec3 p = f.origin + f.h * Vec3(x0 + i, y0 + j, z0 + k);
-          const double d = std::clamp(signed_distance(p, settings_.cap_m), -settings_.cap_m, settings_.cap_m);
-          values[(k * B + j) * B + i] = static_cast<float>(d - kFieldSlack_m);
+          values[(k * B + j) * B + i] = static_cast<float>(value_at(p) - kFieldSlack_m);
         }
     f.storage[b] = std::move(values);
     f.bricks[b].store(f.storage[b].get(), std::memory_order_release);

@@ -22,8 +22,14 @@ inline Pose pose_from_xyz_rpy(const Vec3& xyz, const Vec3& rpy) {
   return X;
 }
 
-/// X_AB * p_B, written out so that it inlines (Eigen's Transform * vector does not, in hot loops).
-inline Vec3 transform_point(const Pose& X_AB, const Vec3& p_B) { return X_AB.linear() * p_B + X_AB.translation(); }
+/// X_AB * p_B, written out so that it inlines (Eigen's Transform * vector does not, in hot loops). The
+/// 4 x 4 matrix is column-major: columns 0-2 the rotation, column 3 the translation.
+[[gnu::always_inline]] inline Vec3 transform_point(const Pose& X_AB, const Vec3& p_B) {
+  const double* m = X_AB.matrix().data();
+  const double x = p_B.x(), y = p_B.y(), z = p_B.z();
+  return Vec3(m[0] * x + m[4] * y + m[8] * z + m[12], m[1] * x + m[5] * y + m[9] * z + m[13],
+              m[2] * x + m[6] * y + m[10] * z + m[14]);
+}
 
 /// X_AB = X_WA^-1 * X_WB for rigid transforms, written out (transpose, no general inverse).
 inline Pose relative_pose(const Pose& X_WA, const Pose& X_WB) {

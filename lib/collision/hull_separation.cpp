@@ -1,0 +1,101 @@
+#include "collision/hull_separation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "geometry/shape.h"
+
+namespace anthroplan {
+
+namespace {
+
+/// min over the set of n_W . (X p), and the world point attaining it. Exhaustive: the value is the set's.
+double min_along(const std::vector<Vec3>& points, const Pose& X, const Vec3& n_W, Vec3& at_W) {
+  const Vec3 n_B = X.linear().transpose() * n_W;
+  size_t best = 0;
+  double m = n_B.dot(points[0]);
+  for (size_t i = 1; i < points.size(); ++i) {
+    const double d = n_B.dot(points[i]);
+    if (d < m) {
+      m = d;
+      best = i;
+    }
+  }
+  at_W = transform_point(X, points[best]);
+  return m + n_W.dot(X.translation());
+}
+
+/// Origin strictly on the same side of plane (a, b, c) as d.
+bool origin_beside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 n = (b - a).cross(c - a);
+  return n.dot(-a) * n.dot(d - a) > 0;
+}
+
+}  // namespace
+
+bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                 const Pose& X_WB, double margin_m, Vec3* direction_W) {
+  constexpr int kMaxIterations = 48;
+  constexpr double kTiny = 1e-24;  // m^2: a closest point this near the origin is a touch
+  // The GJK simplex: points of the Minkowski difference A - B; v its point nearest the origin.
+  std::array<Vec3, 3> simplex;
+  int n = 0;
+  Vec3 v = direction_W && direction_W->squaredNorm() > kTiny
+               ? *direction_W
+               : Vec3(transform_point(X_WA, points_A[0]) - transform_point(X_WB, points_B[0]));
+  if (v.squaredNorm() <= kTiny) v = Vec3::UnitX();
+  for (int it = 0; it < kMaxIterations; ++it) {
+    // The support point of A - B least along v, and the gap along v: (min over A) - (max over B).
+    Vec3 a, b;
+    const double min_a = min_along(points_A, X_WA, v, a);
+    const double max_b = -min_along(points_B, X_WB, -v, b);
+    const double vv = v.squaredNorm();
+    if (min_a - max_b > margin_m * std::sqrt(vv)) {
+      if (direction_W) *direction_W = v;
+      return true;
+    }
+    const Vec3 w = a - b;
+    // Converged: v is as near the origin as the difference gets, and not far enough.
+    if (n > 0 && vv - v.dot(w) <= 1e-12 * vv) return false;
+    Vec3 next = v;
+    if (n == 0) {
+      simplex[0] = w;
+      n = 1;
+      next = w;
+    } else if (n == 1) {
+      const Vec3 d = w - simplex[0];
+      const double t = d.squaredNorm() > kTiny ? std::clamp(-simplex[0].dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      simplex[1] = w;
+      n = 2;
+      next = simplex[0] + t * d;
+    } else if (n == 2) {
+      simplex[2] = w;
+      n = 3;
+      next = closest_point_on_triangle(Vec3::Zero(), simplex[0], simplex[1], w);
+    } else {
+      const Vec3 &p0 = simplex[0], &p1 = simplex[1], &p2 = simplex[2];
+      if (origin_beside(p0, p1, p2, w) && origin_beside(p0, p1, w, p2) && origin_beside(p0, p2, w, p1) &&
+          origin_beside(p1, p2, w, p0))
+        return false;  // the origin is inside: the hulls overlap
+      // The nearest point now lies on a face through w (else v was already the nearest).
+      const std::array<std::array<Vec3, 3>, 3> faces{{{p0, p1, w}, {p1, p2, w}, {p0, p2, w}}};
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& f : faces) {
+        const Vec3 c = closest_point_on_triangle(Vec3::Zero(), f[0], f[1], f[2]);
+        if (c.squaredNorm() < best) {
+          best = c.squaredNorm();
+          next = c;
+          simplex = f;
+        }
+      }
+    }
+    if (next.squaredNorm() <= kTiny) return false;                 // touching or overlapping
+    if (n > 1 && next.squaredNorm() >= vv * (1 - 1e-12)) return false;  // no progress
+    v = next;
+  }
+  return false;
+}
+
+}  // namespace anthroplan

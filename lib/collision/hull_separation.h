@@ -1,0 +1,22 @@
+#pragma once
+/// A proof that two point sets' convex hulls are apart: a plane between them, found by GJK (Gilbert, Johnson
+/// and Keerthi's distance algorithm) on their Minkowski difference. Frames: the points of each set in its own
+/// body frame, placed in the world W by a pose. Metres.
+#include <vector>
+
+#include "core/pose.h"
+
+namespace anthroplan {
+
+/// True only when a direction n (world frame) is found with
+///   min over a of n . (X_WA a)  -  max over b of n . (X_WB b)  >  margin_m * |n|,
+/// each side evaluated over every point: then every point of conv(A) and every point of conv(B) lie more than
+/// margin_m apart along n, so the hulls (and whatever they hold) do not touch. False means "not proven" (the
+/// hulls overlap, touch, or lie closer than the search resolves). `direction_W`, when given and nonzero, is
+/// the first direction tried (a direction that separated the two before: one support pass then proves it
+/// again) and receives the separating direction found. Cost: O(|A| + |B|) per iteration, at most 48
+/// iterations. @pre both sets non-empty.
+bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                 const Pose& X_WB, double margin_m, Vec3* direction_W = nullptr);
+
+}  // namespace anthroplan
