@@ -3,6 +3,7 @@
 /// path (or a joint, for a group without a parameter), the other axes the group's own 1 to 3 joints. Cells
 /// are classified free or forbidden by a caller-supplied test at their centres; a Euclidean distance
 /// transform of the forbidden map gives each cell's clearance in cells.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -33,6 +34,15 @@ class CspaceGrid {
   int64_t stride(int axis) const { return stride_[axis]; }
   /// Coordinates (cell indices) of a cell, and back. Axis 0 varies slowest; the last axis fastest.
   std::vector<int> coords(int64_t cell) const;
+  /// The same without allocating (entries past dims() are 0), for the searches' inner loops.
+  std::array<int, 4> coords4(int64_t cell) const {
+    std::array<int, 4> c{0, 0, 0, 0};
+    for (int a = 0; a < dims(); ++a) {
+      c[a] = static_cast<int>(cell / stride_[a]);
+      cell %= stride_[a];
+    }
+    return c;
+  }
   int64_t index(const std::vector<int>& coords) const;
   /// The point that represents a cell: its centre, or the point pinned to it.
   std::vector<double> centre(int64_t cell) const;

@@ -18,7 +18,7 @@ namespace {
 class Admissibility {
  public:
   Admissibility(CspaceGrid& grid, const CellTest& test, bool lazy, int c, int64_t start, int64_t goal)
-      : grid_(grid), test_(test), lazy_(lazy), c_(c), start_(grid.coords(start)), goal_(grid.coords(goal)),
+      : grid_(grid), test_(test), lazy_(lazy), c_(c), start_(grid.coords4(start)), goal_(grid.coords4(goal)),
         memo_(lazy ? grid.cell_count() : 0, 0) {}
 
   /// Cells beyond the budget (classified cells, 0: none) are not admissible; exhausted() says it happened.
@@ -31,7 +31,7 @@ class Admissibility {
       return false;
     }
     if (grid_.forbidden(cell, test_)) return false;
-    const std::vector<int> x = grid_.coords(cell);
+    const std::array<int, 4> x = grid_.coords4(cell);
     // Near the ends the path may come as close as the start or goal themselves.
     if (distance_sq(x, start_) <= c_ * c_ || distance_sq(x, goal_) <= c_ * c_) return true;
     if (c_ == 0) return true;
@@ -41,8 +41,8 @@ class Admissibility {
     // distance transform would say. (Within a budget, a neighbour it cannot classify makes the cell
     // inadmissible, unmemoized.)
     bool ok = true;
-    std::vector<int> y(x.size());
     const int n = grid_.dims();
+    std::vector<int> y(n);
     std::vector<int> offset(n, -c_);
     while (ok) {
       int64_t r2 = 0;
@@ -69,7 +69,7 @@ class Admissibility {
   }
 
  private:
-  static int64_t distance_sq(const std::vector<int>& a, const std::vector<int>& b) {
+  static int64_t distance_sq(const std::array<int, 4>& a, const std::array<int, 4>& b) {
     int64_t s = 0;
     for (size_t i = 0; i < a.size(); ++i) s += static_cast<int64_t>(a[i] - b[i]) * (a[i] - b[i]);
     return s;
@@ -78,7 +78,7 @@ class Admissibility {
   const CellTest& test_;
   bool lazy_;
   int c_;
-  std::vector<int> start_, goal_;
+  std::array<int, 4> start_, goal_;
   std::vector<uint8_t> memo_;
   int64_t budget_ = 0;
   bool exhausted_ = false;
@@ -88,7 +88,7 @@ class Admissibility {
 /// (a forward step), -1 from increasing (a step back along a forward path); 0 allows both.
 void neighbours(const CspaceGrid& grid, int64_t cell, int temporal, std::vector<int64_t>& out) {
   out.clear();
-  const std::vector<int> x = grid.coords(cell);
+  const std::array<int, 4> x = grid.coords4(cell);
   for (int a = 0; a < grid.dims(); ++a) {
     if (x[a] > 0 && !(temporal > 0 && a == 0)) out.push_back(cell - grid.stride(a));
     if (x[a] + 1 < grid.axes()[a].cells && !(temporal < 0 && a == 0)) out.push_back(cell + grid.stride(a));
@@ -109,24 +109,46 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   constexpr double kInf = std::numeric_limits<double>::infinity();
   struct Side {
     std::vector<int> target;
-    std::vector<double> g;
-    std::vector<int64_t> parent;
+    std::vector<double>& g;       // per cell: cost from this side's end (+inf: not reached)
+    std::vector<int64_t>& parent;
+    std::vector<int64_t> touched;  // cells whose g was set (reset to +inf when the search ends)
     using Entry = std::tuple<double, double, int64_t>;  // f, -g (prefer deeper), cell
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     int direction;  // +1 forward, -1 backward (for the temporal constraint)
+    void set(int64_t c, double gc, int64_t from) {
+      if (g[c] == std::numeric_limits<double>::infinity()) touched.push_back(c);
+      g[c] = gc;
+      parent[c] = from;
+    }
   };
   auto h = [&](const Side& side, int64_t c) {
-    const std::vector<int> x = grid.coords(c);
+    const std::array<int, 4> x = grid.coords4(c);
     double sum = 0;
     for (int a = 0; a < grid.dims(); ++a) sum += std::abs(x[a] - side.target[a]);
     return sum;
   };
+  // The per-cell arrays are this thread's, reused from search to search and left all +inf after each: a
+  // search touches few of a large grid's cells, and filling fresh arrays would cost more than the search.
+  thread_local std::vector<double> g_fwd, g_bwd;
+  thread_local std::vector<int64_t> parent_fwd, parent_bwd;
   const size_t n = static_cast<size_t>(grid.cell_count());
-  Side fwd{grid.coords(goal), std::vector<double>(n, kInf), std::vector<int64_t>(n, -1), {}, +1};
-  Side bwd{grid.coords(start), std::vector<double>(n, kInf), std::vector<int64_t>(n, -1), {}, -1};
-  fwd.g[start] = 0;
+  for (auto* g : {&g_fwd, &g_bwd})
+    if (g->size() < n) g->resize(n, kInf);
+  for (auto* p : {&parent_fwd, &parent_bwd})
+    if (p->size() < n) p->resize(n, -1);
+  Side fwd{grid.coords(goal), g_fwd, parent_fwd, {}, {}, +1};
+  Side bwd{grid.coords(start), g_bwd, parent_bwd, {}, {}, -1};
+  struct Reset {
+    Side& a;
+    Side& b;
+    ~Reset() {
+      for (Side* side : {&a, &b})
+        for (int64_t c : side->touched) side->g[c] = std::numeric_limits<double>::infinity();
+    }
+  } reset{fwd, bwd};
+  fwd.set(start, 0, -1);
   fwd.open.emplace(h(fwd, start), 0.0, start);
-  bwd.g[goal] = 0;
+  bwd.set(goal, 0, -1);
   bwd.open.emplace(h(bwd, goal), 0.0, goal);
   double best = kInf;
   int64_t meet = -1;
@@ -154,8 +176,7 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
       if (!end && !allowed(m)) continue;
       const double gm = gc + step_cost(side.direction > 0 ? m : c);
       if (gm >= side.g[m]) continue;
-      side.g[m] = gm;
-      side.parent[m] = c;
+      side.set(m, gm, c);
       side.open.emplace(gm + h(side, m), -gm, m);
       if (other.g[m] < kInf && gm + other.g[m] < best) {
         best = gm + other.g[m];
