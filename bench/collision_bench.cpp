@@ -24,6 +24,11 @@ Scenario& human() {
   return s;
 }
 
+Scenario& bomb_robot() {
+  static Scenario s = make_scenario(load_problem(kData + "/problems/bomb_robot_clutter.yaml"), 1000, 7);
+  return s;
+}
+
 enum class Mode { fast, exact, conservative, kinematics, fast_environment, fast_self };
 
 void run(benchmark::State& st, Scenario& s, bool valid_only, Mode mode) {
@@ -69,6 +74,12 @@ ANTHROPLAN_BENCH(BM_Human_FastEnvironmentOnly_Valid, human, true, Mode::fast_env
 ANTHROPLAN_BENCH(BM_Human_FastSelfOnly_Valid, human, true, Mode::fast_self);
 ANTHROPLAN_BENCH(BM_Human_Exact_Random, human, false, Mode::exact);
 ANTHROPLAN_BENCH(BM_Human_Exact_Valid, human, true, Mode::exact);
+ANTHROPLAN_BENCH(BM_BombRobot_Kinematics, bomb_robot, false, Mode::kinematics);
+ANTHROPLAN_BENCH(BM_BombRobot_Fast_Random, bomb_robot, false, Mode::fast);
+ANTHROPLAN_BENCH(BM_BombRobot_Fast_Valid, bomb_robot, true, Mode::fast);
+ANTHROPLAN_BENCH(BM_BombRobot_FastEnvironmentOnly_Valid, bomb_robot, true, Mode::fast_environment);
+ANTHROPLAN_BENCH(BM_BombRobot_FastSelfOnly_Valid, bomb_robot, true, Mode::fast_self);
+ANTHROPLAN_BENCH(BM_BombRobot_Exact_Valid, bomb_robot, true, Mode::exact);
 
 }  // namespace
 }  // namespace anthroplan::bench

@@ -297,6 +297,18 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   });
 }
 
+bool CollisionWorld::link_env_hulls_apart(const FigureState& state, int link) const {
+  const LinkGeometry& g = links_[link];
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  const Vec3 c = transform_point(X_WB, g.bound_B.center);
+  for (const ObstaclePiece& piece : env_->pieces()) {
+    if (box_distance(piece.bounds, c) > g.bound_B.radius || link_obstacle_allowed_[link][piece.obstacle]) continue;
+    if (!piece.convex || !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), kSeparationMargin_m))
+      return false;
+  }
+  return true;
+}
+
 bool CollisionWorld::link_pair_hulls_apart(const FigureState& state, int a, int b) const {
   return hulls_apart(links_[a].hull_B, state.X_WB[figure_.links()[a].body], links_[b].hull_B,
                      state.X_WB[figure_.links()[b].body], kSeparationMargin_m);
@@ -324,7 +336,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     const Sphere& bb = body_bound_[bc.body];
     if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
     for (int l : bc.links) {
-      if (link_env_conservative(state, l)) continue;
+      if (link_env_conservative(state, l) || link_env_hulls_apart(state, l)) continue;
       if (!fallback || link_env_certain(state, l)) return true;
       fallbacks_.fetch_add(1, std::memory_order_relaxed);
       if (link_env_exact(state, l, nullptr)) return true;

@@ -170,6 +170,9 @@ class CollisionWorld {
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
   /// A plane separates the two links' convex hulls (collision/hull_separation.h).
   bool link_pair_hulls_apart(const FigureState& state, int a, int b) const;
+  /// Every obstacle piece within the link's bounding sphere (but those the scene allows it to touch) is
+  /// convex, and a plane separates it from the link's convex hull.
+  bool link_env_hulls_apart(const FigureState& state, int link) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
   bool link_env_certain(const FigureState& state, int link) const;
