@@ -43,6 +43,7 @@ struct CollisionWorld::LinkGeometry {
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
   std::vector<Vec3> hull_B;               // vertices of the convex hull of every polyhedron
+  bool convex = false;                    // one closed convex polyhedron: the hull is the link
   bool empty() const { return polyhedra_B.empty(); }
   std::vector<TriangleMesh> posed(const Pose& X_WB) const {
     std::vector<TriangleMesh> out;
@@ -84,6 +85,7 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     if (points.empty()) continue;
     g.bound_B = bounding_sphere(points);
     g.hull_B = convex_hull(points).vertices;
+    g.convex = g.polyhedra_B.size() == 1 && g.closed[0] && g.polyhedra_B[0].is_convex();
     for (const auto& m : g.polyhedra_B) {
       const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
       for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
@@ -297,21 +299,29 @@ bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int
   });
 }
 
-bool CollisionWorld::link_env_hulls_apart(const FigureState& state, int link) const {
+HullRelation CollisionWorld::link_env_hull_relation(const FigureState& state, int link) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   const Vec3 c = transform_point(X_WB, g.bound_B.center);
+  bool all_apart = true;
   for (const ObstaclePiece& piece : env_->pieces()) {
     if (box_distance(piece.bounds, c) > g.bound_B.radius || link_obstacle_allowed_[link][piece.obstacle]) continue;
-    if (!piece.convex || !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), kSeparationMargin_m))
-      return false;
+    if (!piece.convex) {
+      all_apart = false;
+      continue;
+    }
+    const HullRelation r = hull_relation(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), kSeparationMargin_m);
+    if (r == HullRelation::overlap && g.convex) return HullRelation::overlap;
+    all_apart = all_apart && r == HullRelation::apart;
   }
-  return true;
+  return all_apart ? HullRelation::apart : HullRelation::unknown;
 }
 
-bool CollisionWorld::link_pair_hulls_apart(const FigureState& state, int a, int b) const {
-  return hulls_apart(links_[a].hull_B, state.X_WB[figure_.links()[a].body], links_[b].hull_B,
-                     state.X_WB[figure_.links()[b].body], kSeparationMargin_m);
+HullRelation CollisionWorld::link_pair_hull_relation(const FigureState& state, int a, int b) const {
+  const HullRelation r = hull_relation(links_[a].hull_B, state.X_WB[figure_.links()[a].body], links_[b].hull_B,
+                                       state.X_WB[figure_.links()[b].body], kSeparationMargin_m);
+  if (r == HullRelation::overlap && !(links_[a].convex && links_[b].convex)) return HullRelation::unknown;
+  return r;
 }
 
 bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {
@@ -336,8 +346,12 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     const Sphere& bb = body_bound_[bc.body];
     if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
     for (int l : bc.links) {
-      if (link_env_conservative(state, l) || link_env_hulls_apart(state, l)) continue;
-      if (!fallback || link_env_certain(state, l)) return true;
+      // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
+      if (link_env_conservative(state, l)) continue;
+      if (fallback && link_env_certain(state, l)) return true;
+      const HullRelation hull = link_env_hull_relation(state, l);
+      if (hull == HullRelation::apart) continue;
+      if (!fallback || hull == HullRelation::overlap) return true;
       fallbacks_.fetch_add(1, std::memory_order_relaxed);
       if (link_env_exact(state, l, nullptr)) return true;
     }
@@ -368,8 +382,11 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
       const Sphere& lb = links_[group.link].bound_B;
       if (other_field.clear_of(transform_point(X_OM, lb.center), lb.radius)) continue;
       for (int b : group.others) {
-        if (link_pair_conservative(state, group.link, b) || link_pair_hulls_apart(state, group.link, b)) continue;
-        if (!fallback || link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link)) return true;
+        if (link_pair_conservative(state, group.link, b)) continue;
+        if (fallback && (link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link))) return true;
+        const HullRelation hull = link_pair_hull_relation(state, group.link, b);
+        if (hull == HullRelation::apart) continue;
+        if (!fallback || hull == HullRelation::overlap) return true;
         fallbacks_.fetch_add(1, std::memory_order_relaxed);
         if (link_pair_exact(state, group.link, b)) return true;
       }

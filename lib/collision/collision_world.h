@@ -6,8 +6,10 @@
 ///    enlarged, so "free" holds for the real shapes too);
 ///  - fast: conservative sphere covers against an Embree-built distance field of the environment (and, for
 ///    link pairs, against a distance field of the other link in its own frame), then exact Embree point
-///    distances, and the exact CGAL test only where those could not decide. It never says free where the
-///    exact test says collision, and the fallback makes it agree with the exact test everywhere.
+///    distances; then points certainly inside (a collision), a plane separating the convex hulls (free),
+///    or, for convex shapes, a proven overlap of the hulls (a collision); and the exact CGAL test only where
+///    those could not decide. It never says free where the exact test says collision, and the fallback
+///    makes it agree with the exact test everywhere (but for overlaps thinner than 1 nm).
 #include <atomic>
 #include <memory>
 #include <string>
@@ -15,6 +17,7 @@
 
 #include "collision/environment.h"
 #include "collision/environment_geometry.h"
+#include "collision/hull_separation.h"
 #include "collision/sphere_cover.h"
 #include "model/kinematics.h"
 
@@ -168,11 +171,13 @@ class CollisionWorld {
   /// vertices stay outside of while they move by the margins.
   bool link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
-  /// A plane separates the two links' convex hulls (collision/hull_separation.h).
-  bool link_pair_hulls_apart(const FigureState& state, int a, int b) const;
-  /// Every obstacle piece within the link's bounding sphere (but those the scene allows it to touch) is
-  /// convex, and a plane separates it from the link's convex hull.
-  bool link_env_hulls_apart(const FigureState& state, int link) const;
+  /// The two links' convex hulls (collision/hull_separation.h): apart (a plane separates them), overlap
+  /// (only when both links are convex: a collision), or unknown.
+  HullRelation link_pair_hull_relation(const FigureState& state, int a, int b) const;
+  /// The link's convex hull against every obstacle piece within its bounding sphere (but those the scene
+  /// allows it to touch): apart when each is convex and separated from it by a plane; overlap when the link
+  /// and some convex piece certainly share a point; else unknown.
+  HullRelation link_env_hull_relation(const FigureState& state, int link) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
   bool link_env_certain(const FigureState& state, int link) const;

@@ -143,6 +143,7 @@ struct EnvironmentGeometry::Field {
   std::unique_ptr<std::once_flag[]> once;
   std::unique_ptr<std::unique_ptr<float[]>[]> storage;
   std::unique_ptr<std::atomic<const float*>[]> bricks;  // published once computed (release/acquire)
+  std::unique_ptr<float[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
   bool empty() const { return n[0] == 0; }
 };
 
@@ -348,20 +349,31 @@ void EnvironmentGeometry::build_field() const {
       f->storage = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
       f->bricks = std::make_unique<std::atomic<const float*>[]>(bricks);
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
+      constexpr int kNodes = Field::kBrick * Field::kBrick * Field::kBrick;
+      f->saturated_free = std::make_unique<float[]>(kNodes);
+      f->saturated_inside = std::make_unique<float[]>(kNodes);
+      std::fill(f->saturated_free.get(), f->saturated_free.get() + kNodes, static_cast<float>(settings_.cap_m - kFieldSlack_m));
+      std::fill(f->saturated_inside.get(), f->saturated_inside.get() + kNodes,
+                static_cast<float>(-settings_.cap_m - kFieldSlack_m));
     }
     field_ = std::move(f);
     field_ready_.store(true, std::memory_order_release);
   });
 }
 
-const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
+[[gnu::always_inline]] inline const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
   const Field& f = *field_;
   constexpr int B = Field::kBrick;
   const size_t b = (static_cast<size_t>(z / B) * f.nb[1] + y / B) * f.nb[0] + x / B;
   const size_t offset = ((z % B) * B + (y % B)) * B + (x % B);
   if (const float* ready = f.bricks[b].load(std::memory_order_acquire)) return ready + offset;
+  return compute_brick(b, x, y, z) + offset;
+}
+
+const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) const {
+  const Field& f = *field_;
+  constexpr int B = Field::kBrick;
   std::call_once(f.once[b], [&] {
-    auto values = std::make_unique<float[]>(B * B * B);
     const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
     // A brick with no surface within cap of any of its nodes saturates whole: one query at its centre, out to
     // cap plus the nodes' farthest distance from it, decides (the value each node's own query would give).
@@ -369,15 +381,14 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
     const Vec3 centre = f.origin + f.h * (Vec3(x0, y0, z0) + Vec3::Constant(0.5 * (B - 1)));
     const double dc = signed_distance(centre, settings_.cap_m + reach);
     if (dc == std::numeric_limits<double>::infinity() || dc <= -(settings_.cap_m + reach)) {
-      const float v = static_cast<float>((dc > 0 ? settings_.cap_m : -settings_.cap_m) - kFieldSlack_m);
-      std::fill(values.get(), values.get() + B * B * B, v);
-      f.storage[b] = std::move(values);
-      f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
+      // Saturated bricks share one array per sign (their values are all the same).
+      f.bricks[b].store(dc > 0 ? f.saturated_free.get() : f.saturated_inside.get(), std::memory_order_release);
       return;
     }
     // Only pieces within cap of some node matter. When those are all closed-form boxes, each node's value is
     // computed from them alone: the same value signed_distance gives (it is a minimum over pieces, and a
     // farther piece neither is nearer than cap nor holds the node), without scanning every piece.
+    auto values = std::make_unique<float[]>(B * B * B);
     std::vector<int> near_boxes;
     bool near_mesh = false;
     for (size_t i = 0; i < pieces_.size() && !near_mesh; ++i) {
@@ -409,7 +420,7 @@ const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
     f.storage[b] = std::move(values);
     f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
   });
-  return f.bricks[b].load(std::memory_order_acquire) + offset;
+  return f.bricks[b].load(std::memory_order_acquire);
 }
 
 double EnvironmentGeometry::field_resolution() const {
@@ -417,8 +428,8 @@ double EnvironmentGeometry::field_resolution() const {
   return field_->h;
 }
 
-const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const {
-  build_field();
+[[gnu::always_inline]] inline const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const {
+  if (!field_ready_.load(std::memory_order_acquire)) build_field();
   const Field& f = *field_;
   if (f.empty()) return nullptr;
   const Vec3 u = (p - f.origin) * f.inv_h + Vec3::Constant(0.5);

@@ -93,6 +93,8 @@ class EnvironmentGeometry {
   const float* nearest_node(const Vec3& p, Vec3& node) const;
   /// The value at node (x, y, z), computing its brick on first use. @pre the node is in the grid.
   const float* field_value(int x, int y, int z) const;
+  /// Computes brick b (holding node (x, y, z)) once, on first use; returns its values.
+  [[gnu::noinline]] const float* compute_brick(size_t b, int x, int y, int z) const;
 
   std::vector<ObstaclePiece> pieces_;
   /// Box pieces answered in closed form (when there are few); every other piece is in the Embree scene.

@@ -27,16 +27,17 @@ double min_along(const std::vector<Vec3>& points, const Pose& X, const Vec3& n_W
   return m + n_W.dot(X.translation());
 }
 
-/// Origin strictly on the same side of plane (a, b, c) as d.
-bool origin_beside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+/// The origin lies on d's side of plane (a, b, c), farther than `margin` from it.
+bool origin_beside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, double margin) {
   const Vec3 n = (b - a).cross(c - a);
-  return n.dot(-a) * n.dot(d - a) > 0;
+  const double side = n.dot(d - a), origin = n.dot(-a);
+  return side * origin > 0 && std::abs(origin) > margin * n.norm();
 }
 
 }  // namespace
 
-bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
-                 const Pose& X_WB, double margin_m, Vec3* direction_W) {
+HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                           const Pose& X_WB, double margin_m, Vec3* direction_W) {
   constexpr int kMaxIterations = 48;
   constexpr double kTiny = 1e-24;  // m^2: a closest point this near the origin is a touch
   // The GJK simplex: points of the Minkowski difference A - B; v its point nearest the origin.
@@ -46,6 +47,7 @@ bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std:
                ? *direction_W
                : Vec3(transform_point(X_WA, points_A[0]) - transform_point(X_WB, points_B[0]));
   if (v.squaredNorm() <= kTiny) v = Vec3::UnitX();
+  bool searching_across = false;  // v is a normal to the simplex, not a point of the difference
   for (int it = 0; it < kMaxIterations; ++it) {
     // The support point of A - B least along v, and the gap along v: (min over A) - (max over B).
     Vec3 a, b;
@@ -54,11 +56,11 @@ bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std:
     const double vv = v.squaredNorm();
     if (min_a - max_b > margin_m * std::sqrt(vv)) {
       if (direction_W) *direction_W = v;
-      return true;
+      return HullRelation::apart;
     }
     const Vec3 w = a - b;
     // Converged: v is as near the origin as the difference gets, and not far enough.
-    if (n > 0 && vv - v.dot(w) <= 1e-12 * vv) return false;
+    if (n > 0 && !searching_across && vv - v.dot(w) <= 1e-12 * vv) return HullRelation::unknown;
     Vec3 next = v;
     if (n == 0) {
       simplex[0] = w;
@@ -76,9 +78,13 @@ bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std:
       next = closest_point_on_triangle(Vec3::Zero(), simplex[0], simplex[1], w);
     } else {
       const Vec3 &p0 = simplex[0], &p1 = simplex[1], &p2 = simplex[2];
-      if (origin_beside(p0, p1, p2, w) && origin_beside(p0, p1, w, p2) && origin_beside(p0, p2, w, p1) &&
-          origin_beside(p1, p2, w, p0))
-        return false;  // the origin is inside: the hulls overlap
+      const bool inside = origin_beside(p0, p1, p2, w, 0) && origin_beside(p0, p1, w, p2, 0) &&
+                          origin_beside(p0, p2, w, p1, 0) && origin_beside(p1, p2, w, p0, 0);
+      if (inside) {  // the hulls overlap; proven when the origin is inside by more than the margin
+        const bool deep = origin_beside(p0, p1, p2, w, margin_m) && origin_beside(p0, p1, w, p2, margin_m) &&
+                          origin_beside(p0, p2, w, p1, margin_m) && origin_beside(p1, p2, w, p0, margin_m);
+        return deep ? HullRelation::overlap : HullRelation::unknown;
+      }
       // The nearest point now lies on a face through w (else v was already the nearest).
       const std::array<std::array<Vec3, 3>, 3> faces{{{p0, p1, w}, {p1, p2, w}, {p0, p2, w}}};
       double best = std::numeric_limits<double>::infinity();
@@ -91,11 +97,48 @@ bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std:
         }
       }
     }
-    if (next.squaredNorm() <= kTiny) return false;                 // touching or overlapping
-    if (n > 1 && next.squaredNorm() >= vv * (1 - 1e-12)) return false;  // no progress
+    if (next.squaredNorm() <= kTiny) {
+      // The origin lies on the segment or triangle: search on across it (an overlap may still be proven by a
+      // tetrahedron around the origin), along a direction normal to it.
+      Vec3 normal = Vec3::Zero();
+      if (n == 2) {
+        const Vec3 d = simplex[1] - simplex[0];
+        normal = d.cross(Vec3::UnitX());
+        if (normal.squaredNorm() < 1e-6 * d.squaredNorm()) normal = d.cross(Vec3::UnitY());
+      } else if (n == 3) {
+        normal = (simplex[1] - simplex[0]).cross(simplex[2] - simplex[0]);
+      }
+      if (normal.squaredNorm() <= kTiny) return HullRelation::unknown;  // touching, or a degenerate simplex
+      if (n == 2) {
+        v = normal;
+        searching_across = true;
+        continue;
+      }
+      // The origin is on the triangle: the support points farthest below and above its plane make two
+      // tetrahedra on it; the origin is inside their union, by more than the margin, when it lies on each
+      // side face's inner side by more than that (and the two points on either side of the plane).
+      Vec3 a_lo, b_lo, a_hi, b_hi;
+      const double below = min_along(points_A, X_WA, normal, a_lo) + min_along(points_B, X_WB, -normal, b_lo);
+      const double above = -min_along(points_A, X_WA, -normal, a_hi) - min_along(points_B, X_WB, normal, b_hi);
+      const double scale = margin_m * normal.norm();
+      if (!(below < -scale && above > scale)) return HullRelation::unknown;
+      const Vec3 lo = a_lo - b_lo, hi = a_hi - b_hi;
+      for (const Vec3& apex : {lo, hi})
+        for (int e = 0; e < 3; ++e)
+          if (!origin_beside(simplex[e], simplex[(e + 1) % 3], apex, simplex[(e + 2) % 3], margin_m))
+            return HullRelation::unknown;
+      return HullRelation::overlap;
+    }
+    if (n > 1 && !searching_across && next.squaredNorm() >= vv * (1 - 1e-12)) return HullRelation::unknown;  // no progress
+    searching_across = false;
     v = next;
   }
-  return false;
+  return HullRelation::unknown;
+}
+
+bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                 const Pose& X_WB, double margin_m, Vec3* direction_W) {
+  return hull_relation(points_A, X_WA, points_B, X_WB, margin_m, direction_W) == HullRelation::apart;
 }
 
 }  // namespace anthroplan

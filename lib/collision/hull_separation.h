@@ -19,4 +19,12 @@ namespace anthroplan {
 bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
                  const Pose& X_WB, double margin_m, Vec3* direction_W = nullptr);
 
+/// The same search, which also says when the hulls certainly overlap: `overlap` only when four points of the
+/// Minkowski difference A - B (differences of the posed points) span a tetrahedron that holds the ball of
+/// radius margin_m around the origin, so that conv(A) and conv(B) share a point (for convex shapes whose
+/// vertices these are, the shapes do). `unknown` when neither is proven.
+enum class HullRelation { apart, overlap, unknown };
+HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                           const Pose& X_WB, double margin_m, Vec3* direction_W = nullptr);
+
 }  // namespace anthroplan

@@ -30,9 +30,9 @@ std::vector<Vec3> posed(const std::vector<Vec3>& p, const Pose& X) {
   return out;
 }
 
-TEST(HullSeparation, NeverSeparatesHullsThatTouchAndFindsNearlyEveryGapOverAMillimetre) {
+TEST(HullSeparation, ProvesNearlyEveryGapOverAMillimetreAndOverlapAndNeverWrongly) {
   Rng rng(3);
-  int apart_proven = 0, apart_exact = 0, wide_gaps = 0, wide_missed = 0, touching = 0;
+  int apart_proven = 0, apart_exact = 0, wide_gaps = 0, wide_missed = 0, touching = 0, overlap_proven = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     const std::vector<Vec3> a = random_points(rng), b = random_points(rng);
     const Pose X_WA = random_pose(rng, 0.25), X_WB = random_pose(rng, 0.25);
@@ -41,6 +41,12 @@ TEST(HullSeparation, NeverSeparatesHullsThatTouchAndFindsNearlyEveryGapOverAMill
     const double gap = intersect ? 0.0 : ExactMesh(hull_a).distance(hull_b, true);
     Vec3 n = Vec3::Zero();
     const bool apart = hulls_apart(a, X_WA, b, X_WB, 1e-9, &n);
+    const HullRelation relation = hull_relation(a, X_WA, b, X_WB, 1e-9);
+    EXPECT_EQ(relation == HullRelation::apart, apart);
+    if (relation == HullRelation::overlap) {
+      ASSERT_TRUE(intersect) << "trial " << trial;
+      ++overlap_proven;
+    }
     touching += intersect;
     apart_exact += !intersect;
     apart_proven += apart;
@@ -64,6 +70,7 @@ TEST(HullSeparation, NeverSeparatesHullsThatTouchAndFindsNearlyEveryGapOverAMill
   EXPECT_GT(wide_gaps, 1000);
   EXPECT_LE(wide_missed, wide_gaps / 1000) << wide_missed << " of " << wide_gaps << " gaps over 1 mm not proven";
   EXPECT_GE(apart_proven, apart_exact * 99 / 100);
+  EXPECT_GE(overlap_proven, touching * 9 / 10) << overlap_proven << " of " << touching << " overlaps proven";
 }
 
 TEST(HullSeparation, AMarginWiderThanTheGapIsNotProven) {
@@ -76,8 +83,10 @@ TEST(HullSeparation, AMarginWiderThanTheGapIsNotProven) {
   EXPECT_FALSE(hulls_apart(cube, Pose::Identity(), cube, X_WB, 0.06));
   X_WB.translation() = Vec3(1.0, 0, 0);  // faces touch
   EXPECT_FALSE(hulls_apart(cube, Pose::Identity(), cube, X_WB, 1e-9));
+  EXPECT_NE(hull_relation(cube, Pose::Identity(), cube, X_WB, 1e-9), HullRelation::overlap);
   X_WB.translation() = Vec3(0.3, 0.2, 0);  // overlap
   EXPECT_FALSE(hulls_apart(cube, Pose::Identity(), cube, X_WB, 1e-9));
+  EXPECT_EQ(hull_relation(cube, Pose::Identity(), cube, X_WB, 1e-9), HullRelation::overlap);
 }
 
 }  // namespace
