@@ -463,67 +463,91 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
     evaluate(ab, bc, ca);
   }
   const double surface_lower = open.empty() ? upper : std::min(upper, open.top().lower);
-  const double lower = std::max(sphere_lower, surface_lower);
+  // The separating face planes of nearby convex pieces bound it too, and settle what a large link's
+  // triangles cannot within the budget (a track along the floor).
+  std::vector<Vec3> hull_W;
+  const double plane_lower =
+      std::isfinite(upper) ? std::min(upper, link_lower_bound(state, link, upper, hits, hull_W).lower_m) : -kInf;
+  const double lower = std::max({sphere_lower, surface_lower, plane_lower});
   return {lower - kClearanceSlack_m, upper + kClearanceSlack_m, link, witness_link, witness_obstacle};
+}
+
+DistanceBound CollisionWorld::link_lower_bound(const FigureState& state, int l, double cutoff_m,
+                                              std::vector<EnvironmentGeometry::PieceHit>& hits,
+                                              std::vector<Vec3>& hull_W) const {
+  DistanceBound b{cutoff_m, cutoff_m};
+  const LinkGeometry& g = links_[l];
+  if (g.empty()) return b;
+  const Pose& X_WB = state.X_WB[figure_.links()[l].body];
+  const Vec3 centre = transform_point(X_WB, g.bound_B.center);
+  if (env_->clear_of(centre, g.bound_B.radius + cutoff_m)) return b;
+  auto offer = [&](double d, const Vec3& link_point, const Vec3& obstacle_point) {
+    if (d < b.lower_m) {
+      b.lower_m = b.upper_m = d;
+      b.link = l;
+      b.link_point_W = link_point;
+      b.obstacle_point_W = obstacle_point;
+    }
+  };
+  env_->nearby_pieces(centre, g.bound_B.radius + cutoff_m, hits);
+  hull_W.clear();
+  for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
+  std::vector<int> unresolved;  // pieces neither face planes nor the hull distance bound away from the link
+  for (const auto& h : hits) {
+    const ObstaclePiece& piece = env_->pieces()[h.piece];
+    double best = -kInf;
+    Vec3 best_v = Vec3::Zero(), best_n = Vec3::Zero();
+    if (piece.convex && !h.inside)
+      for (const Eigen::Vector4d& pl : piece.planes) {
+        double least = kInf;
+        Vec3 at = Vec3::Zero();
+        for (const Vec3& v : hull_W) {
+          const double s = pl.head<3>().dot(v) - pl[3];
+          if (s < least) {
+            least = s;
+            at = v;
+          }
+        }
+        if (least > best) {
+          best = least;
+          best_v = at;
+          best_n = pl.head<3>();
+        }
+      }
+    if (best > 0) {
+      offer(best, best_v, best_v - best * best_n);
+      continue;
+    }
+    // No face plane of the piece separates: the distance between the link's hull and the convex piece.
+    Vec3 at = Vec3::Zero(), normal = Vec3::Zero();
+    const double gap =
+        piece.convex && !h.inside
+            ? hull_distance_lower_bound(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), &at, &normal)
+            : -kInf;
+    if (gap > 0) offer(gap, at, at - gap * normal);
+    else unresolved.push_back(h.piece);
+  }
+  if (unresolved.empty()) return b;
+  // The sphere cover against the pieces not bounded above (exact point distances, minus the radii).
+  std::vector<EnvironmentGeometry::PieceHit> sphere_hits;
+  for (const Sphere& s : g.cover_B.spheres) {
+    const Vec3 c = transform_point(X_WB, s.center);
+    if (env_->clear_of(c, s.radius + b.lower_m)) continue;
+    env_->nearby_pieces(c, b.lower_m + s.radius, sphere_hits);
+    for (const auto& h : sphere_hits)
+      if (std::find(unresolved.begin(), unresolved.end(), h.piece) != unresolved.end())
+        offer((h.inside ? -h.distance_m : h.distance_m) - s.radius, c, h.closest_W);
+  }
+  return b;
 }
 
 void CollisionWorld::link_clearance_lower_bounds(const FigureState& state, const CollisionQuery& query,
                                                  double cutoff_m, std::vector<DistanceBound>& out) const {
-  out.assign(query.env_links_.size(), DistanceBound{cutoff_m, cutoff_m});
+  out.resize(query.env_links_.size());
   std::vector<EnvironmentGeometry::PieceHit> hits;
   std::vector<Vec3> hull_W;
-  for (size_t i = 0; i < query.env_links_.size(); ++i) {
-    const int l = query.env_links_[i];
-    const LinkGeometry& g = links_[l];
-    DistanceBound& b = out[i];
-    if (g.empty()) continue;
-    const Pose& X_WB = state.X_WB[figure_.links()[l].body];
-    const Vec3 centre = transform_point(X_WB, g.bound_B.center);
-    if (env_->clear_of(centre, g.bound_B.radius + cutoff_m)) continue;
-    auto offer = [&](double d, const Vec3& link_point, const Vec3& obstacle_point) {
-      if (d < b.lower_m) {
-        b.lower_m = b.upper_m = d;
-        b.link = l;
-        b.link_point_W = link_point;
-        b.obstacle_point_W = obstacle_point;
-      }
-    };
-    env_->nearby_pieces(centre, g.bound_B.radius + cutoff_m, hits);
-    hull_W.clear();
-    for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
-    bool spheres_needed = false;
-    for (const auto& h : hits) {
-      const ObstaclePiece& piece = env_->pieces()[h.piece];
-      double best = -kInf;
-      Vec3 best_v = Vec3::Zero(), best_n = Vec3::Zero();
-      if (piece.convex && !h.inside)
-        for (const Eigen::Vector4d& pl : piece.planes) {
-          double least = kInf;
-          Vec3 at = Vec3::Zero();
-          for (const Vec3& v : hull_W) {
-            const double s = pl.head<3>().dot(v) - pl[3];
-            if (s < least) {
-              least = s;
-              at = v;
-            }
-          }
-          if (least > best) {
-            best = least;
-            best_v = at;
-            best_n = pl.head<3>();
-          }
-        }
-      if (best > 0) offer(best, best_v, best_v - best * best_n);
-      else spheres_needed = true;
-    }
-    if (!spheres_needed) continue;
-    for (const Sphere& s : g.cover_B.spheres) {
-      const Vec3 c = transform_point(X_WB, s.center);
-      if (env_->clear_of(c, s.radius + b.lower_m)) continue;
-      Vec3 closest;
-      offer(env_->signed_distance(c, b.lower_m + s.radius, &closest) - s.radius, c, closest);
-    }
-  }
+  for (size_t i = 0; i < query.env_links_.size(); ++i)
+    out[i] = link_lower_bound(state, query.env_links_[i], cutoff_m, hits, hull_W);
 }
 
 double CollisionWorld::sphere_lower_bound(const FigureState& state, int link) const {

@@ -161,6 +161,9 @@ class CollisionWorld {
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.
   const EnvironmentGeometry& body_field(int body) const;
+  /// link_clearance_lower_bounds for one link (hits and hull_W: scratch).
+  DistanceBound link_lower_bound(const FigureState& state, int link, double cutoff_m,
+                                 std::vector<EnvironmentGeometry::PieceHit>& hits, std::vector<Vec3>& hull_W) const;
   bool link_env_exact(const FigureState& state, int link, std::vector<Contact>* contacts,
                       bool respect_allowed = true) const;
   bool link_pair_exact(const FigureState& state, int a, int b) const;

@@ -36,8 +36,17 @@ bool origin_beside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, d
 
 }  // namespace
 
-HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
-                           const Pose& X_WB, double margin_m, Vec3* direction_W) {
+namespace {
+
+/// The search behind hull_relation and hull_distance_lower_bound. A Gap (when given) receives the largest
+/// gap along a unit direction found, with its point of A and the direction.
+struct Gap {
+  double m = -std::numeric_limits<double>::infinity();
+  Vec3 point_A_W = Vec3::Zero(), normal_W = Vec3::Zero();
+};
+
+HullRelation gjk(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                 const Pose& X_WB, double margin_m, Vec3* direction_W, Gap* gap) {
   constexpr int kMaxIterations = 48;
   constexpr double kTiny = 1e-24;  // m^2: a closest point this near the origin is a touch
   // The GJK simplex: points of the Minkowski difference A - B; v its point nearest the origin.
@@ -54,6 +63,11 @@ HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, 
     const double min_a = min_along(points_A, X_WA, v, a);
     const double max_b = -min_along(points_B, X_WB, -v, b);
     const double vv = v.squaredNorm();
+    if (gap && (min_a - max_b) / std::sqrt(vv) > gap->m) {
+      gap->m = (min_a - max_b) / std::sqrt(vv);
+      gap->point_A_W = a;
+      gap->normal_W = v / std::sqrt(vv);
+    }
     if (min_a - max_b > margin_m * std::sqrt(vv)) {
       if (direction_W) *direction_W = v;
       return HullRelation::apart;
@@ -136,9 +150,26 @@ HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, 
   return HullRelation::unknown;
 }
 
+}  // namespace
+
+HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
+                           const Pose& X_WB, double margin_m, Vec3* direction_W) {
+  return gjk(points_A, X_WA, points_B, X_WB, margin_m, direction_W, nullptr);
+}
+
 bool hulls_apart(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
                  const Pose& X_WB, double margin_m, Vec3* direction_W) {
-  return hull_relation(points_A, X_WA, points_B, X_WB, margin_m, direction_W) == HullRelation::apart;
+  return gjk(points_A, X_WA, points_B, X_WB, margin_m, direction_W, nullptr) == HullRelation::apart;
+}
+
+double hull_distance_lower_bound(const std::vector<Vec3>& points_A, const Pose& X_WA,
+                                 const std::vector<Vec3>& points_B, const Pose& X_WB, Vec3* point_A_W,
+                                 Vec3* normal_W) {
+  Gap gap;
+  gjk(points_A, X_WA, points_B, X_WB, std::numeric_limits<double>::infinity(), nullptr, &gap);
+  if (point_A_W) *point_A_W = gap.point_A_W;
+  if (normal_W) *normal_W = gap.normal_W;
+  return gap.m;
 }
 
 }  // namespace anthroplan

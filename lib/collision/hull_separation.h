@@ -27,4 +27,13 @@ enum class HullRelation { apart, overlap, unknown };
 HullRelation hull_relation(const std::vector<Vec3>& points_A, const Pose& X_WA, const std::vector<Vec3>& points_B,
                            const Pose& X_WB, double margin_m, Vec3* direction_W = nullptr);
 
+/// A lower bound (m) of the distance between conv(A) and conv(B): the largest gap along a unit direction
+/// that the search finds, min over A minus max over B (each over every point), run until it converges.
+/// Within about 1e-6 of the exact hull distance when the hulls are apart; <= 0 when they touch or overlap.
+/// With `point_A_W` and `normal_W`: the point of A least along the direction of that gap, and the unit
+/// direction (from B towards A).
+double hull_distance_lower_bound(const std::vector<Vec3>& points_A, const Pose& X_WA,
+                                 const std::vector<Vec3>& points_B, const Pose& X_WB, Vec3* point_A_W = nullptr,
+                                 Vec3* normal_W = nullptr);
+
 }  // namespace anthroplan

@@ -96,17 +96,49 @@ std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& p
   return out;
 }
 
-int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng) {
+namespace {
+
+/// Per link of the certifier's query, the least of keep_m and its clearance lower bound
+/// (CollisionWorld::link_clearance_lower_bounds) over the points p[i] .. p[j - 1].
+void least_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
+                     double keep_m, std::vector<double>& least) {
+  const CollisionWorld& world = certifier.world();
+  thread_local FigureState state;
+  thread_local std::vector<DistanceBound> bounds;
+  least.assign(certifier.query().environment_links().size(), keep_m);
+  for (int k = i; k < j; ++k) {
+    forward_kinematics(world.figure(), p[k], state);
+    world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
+    for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
+  }
+}
+
+bool no_less(const std::vector<double>& now, const std::vector<double>& before) {
+  for (size_t l = 0; l < now.size(); ++l)
+    if (now[l] < before[l] - 1e-9) return false;
+  return true;
+}
+
+}  // namespace
+
+int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng,
+                  double keep_m) {
   int taken = 0;
+  std::vector<double> old_least, new_least;
   for (int t = 0; t < tries && path.size() > 2; ++t) {
     const int n = static_cast<int>(path.size());
     int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (certifier.segment(path[i], path[j]).free) {
-      path.erase(path.begin() + i + 1, path.begin() + j);
-      ++taken;
+    if (!certifier.segment(path[i], path[j]).free) continue;
+    if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
+      least_clearance(certifier, path, i + 1, j, keep_m, old_least);
+      const std::vector<Eigen::VectorXd> along = resample_path({path[i], path[j]}, kShortcutClearanceStep, true);
+      least_clearance(certifier, along, 1, static_cast<int>(along.size()) - 1, keep_m, new_least);
+      if (!no_less(new_least, old_least)) continue;
     }
+    path.erase(path.begin() + i + 1, path.begin() + j);
+    ++taken;
   }
   return taken;
 }
@@ -116,18 +148,6 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   int taken = 0;
   if (path.size() < 3) return 0;
   const int dofs = static_cast<int>(path.front().size());
-  const CollisionWorld& world = certifier.world();
-  FigureState state;
-  std::vector<DistanceBound> bounds;
-  // Per link, the least of keep_m and its clearance lower bound over the points i+1 .. j-1 of `p`.
-  auto least_clearance = [&](const std::vector<Eigen::VectorXd>& p, int i, int j, std::vector<double>& least) {
-    least.assign(certifier.query().environment_links().size(), keep_m);
-    for (int k = i + 1; k < j; ++k) {
-      forward_kinematics(world.figure(), p[k], state);
-      world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
-      for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
-    }
-  };
   std::vector<double> old_least, new_least;
   std::vector<Eigen::VectorXd> trial;
   for (int t = 0; t < tries; ++t) {
@@ -158,11 +178,9 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
     for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment(trial[k - 1], trial[k]).free;
     if (!free) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
-      least_clearance(path, i, j, old_least);
-      least_clearance(trial, 0, j - i, new_least);
-      bool kept = true;
-      for (size_t l = 0; l < old_least.size() && kept; ++l) kept = new_least[l] >= old_least[l] - 1e-9;
-      if (!kept) continue;
+      least_clearance(certifier, path, i + 1, j, keep_m, old_least);
+      least_clearance(certifier, trial, 1, j - i, keep_m, new_least);
+      if (!no_less(new_least, old_least)) continue;
     }
     std::copy(trial.begin(), trial.end(), path.begin() + i);
     ++taken;

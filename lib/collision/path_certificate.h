@@ -61,8 +61,12 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
 std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean = false);
 
 /// Random shortcuts (pairs of points drawn from `rng`, `tries` times) replacing the points between them by a
-/// straight segment wherever the certifier proves it free. Returns the number taken. Ends are kept.
-int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng);
+/// straight segment wherever the certifier proves it free and, with keep_m > 0, no link's clearance lower
+/// bound at points of the new segment (every kShortcutClearanceStep rad) falls below the lesser of keep_m
+/// and its least over the points replaced. Returns the number taken. Ends are kept.
+constexpr double kShortcutClearanceStep = 0.05;
+int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng,
+                  double keep_m = 0.0);
 
 /// Partial shortcuts (as OMPL's PathSimplifier::partialShortcutPath does, per joint): draws points i < j (at
 /// most `window` apart) and one joint that moves between them, and moves that joint alone linearly, by arc

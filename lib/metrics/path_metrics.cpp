@@ -53,7 +53,7 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
       if (i > 0) m.end_effector_length_m[e].second += (p - previous[e]).norm();
       previous[e] = p;
     }
-    const double c = world.clearance(state, world.full_query(), 2e-3, 300).lower_m;
+    const double c = world.clearance(state, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
     m.min_clearance_m = std::min(m.min_clearance_m, c);
     clearance_sum += c;
     if (i > 0) m.length_rad += (trajectory[i] - trajectory[i - 1]).norm();

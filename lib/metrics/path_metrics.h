@@ -15,7 +15,8 @@ struct PathMetrics {
   /// Workspace path length (m) of each end effector: the links at the leaves of the kinematic tree that
   /// have geometry, with their names. Measured at the trajectory's points.
   std::vector<std::pair<std::string, double>> end_effector_length_m;
-  double min_clearance_m = 0.0;   ///< figure to environment, smallest over the points (a lower bound)
+  double min_clearance_m = 0.0;   ///< figure to environment, smallest over the points (a lower bound,
+                                  ///< within kClearanceTolerance_m of the exact value unless the budget ran out)
   double mean_clearance_m = 0.0;  ///< mean over the points
   /// Sum of squared second (smoothness) and third (jerk) differences of the trajectory timed at the joint
   /// velocity limits and resampled at kUniformSamples equal time steps (rad^2).
@@ -29,6 +30,10 @@ struct PathMetrics {
 /// The time (s) at which each point is reached when every segment runs at the speed of its slowest joint
 /// against that joint's velocity limit (Figure::velocity_limit); 0 at the first point. Non-decreasing.
 std::vector<double> timestamps_at_velocity_limits(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory);
+
+/// The clearance metrics' interval width (m) and point-query budget per link (CollisionWorld::clearance).
+constexpr double kClearanceTolerance_m = 5e-4;
+constexpr int kClearanceBudget = 3000;
 
 /// Measures `trajectory` (at least one point). Clearance uses CollisionWorld::clearance at every point.
 PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory);

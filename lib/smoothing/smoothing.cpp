@@ -69,7 +69,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   Rng rng(s.seed);
   Path path = trajectory;
-  out.shortcuts = shortcut_path(certifier, path, s.shortcut_tries, rng);
+  out.shortcuts = shortcut_path(certifier, path, s.shortcut_tries, rng, s.safety_distance_m);
   if (s.partial_shortcut_tries > 0 && path.size() > 2) {
     double length = 0;
     for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
@@ -77,7 +77,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     out.partial_shortcuts = partial_shortcut_path(certifier, path, s.partial_shortcut_tries, s.partial_window,
                                                   s.safety_distance_m, rng);
     drop_collinear_points(path);
-    out.shortcuts += shortcut_path(certifier, path, s.shortcut_tries, rng);
+    out.shortcuts += shortcut_path(certifier, path, s.shortcut_tries, rng, s.safety_distance_m);
   }
   if (s.method == SmoothingSettings::Method::shortcut) return finish(path);
 
