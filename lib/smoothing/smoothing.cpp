@@ -54,6 +54,9 @@ SmoothingSettings::Method parse_smoothing_method(const std::string& name) {
   throw std::invalid_argument("smoothing method must be none, shortcut or nlopt, not '" + name + "'");
 }
 
+constexpr int kMmaInnerEvaluations = 20;
+constexpr int kMmaDualEvaluations = 1000;
+
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
   SmoothingResult out;
@@ -138,6 +141,12 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   opt.set_maxeval(s.max_evaluations);
   opt.set_xtol_rel(1e-5);
   opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
+  // MMA's inner loop and its dual solve, bounded: with many active constraints an unbounded dual solve can
+  // take far longer than every evaluation together (and the outer iterations recover what it leaves).
+  if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
+    opt.set_param("inner_maxeval", kMmaInnerEvaluations);
+    opt.set_param("dual_maxeval", kMmaDualEvaluations);
+  }
   if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
   std::vector<double> best = x;
   double objective = 0;
