@@ -528,15 +528,18 @@ DistanceBound CollisionWorld::link_lower_bound(const FigureState& state, int l, 
     else unresolved.push_back(h.piece);
   }
   if (unresolved.empty()) return b;
-  // The sphere cover against the pieces not bounded above (exact point distances, minus the radii).
-  std::vector<EnvironmentGeometry::PieceHit> sphere_hits;
+  // The sphere cover against the pieces not bounded above (exact point distances, minus the radii); a piece
+  // whose bounding box lies beyond the bound so far cannot lower it.
   for (const Sphere& s : g.cover_B.spheres) {
     const Vec3 c = transform_point(X_WB, s.center);
     if (env_->clear_of(c, s.radius + b.lower_m)) continue;
-    env_->nearby_pieces(c, b.lower_m + s.radius, sphere_hits);
-    for (const auto& h : sphere_hits)
-      if (std::find(unresolved.begin(), unresolved.end(), h.piece) != unresolved.end())
-        offer((h.inside ? -h.distance_m : h.distance_m) - s.radius, c, h.closest_W);
+    for (int k : unresolved) {
+      const ObstaclePiece& piece = env_->pieces()[k];
+      if (box_distance(piece.bounds, c) >= b.lower_m + s.radius) continue;
+      Vec3 closest;
+      const double d = env_->piece_signed_distance(k, c, &closest);
+      offer(d - s.radius, c, closest);
+    }
   }
   return b;
 }

@@ -322,6 +322,36 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
   hits.resize(kept);
 }
 
+double EnvironmentGeometry::piece_signed_distance(int k, const Vec3& p, Vec3* closest_W) const {
+  const ObstaclePiece& piece = pieces_[k];
+  Vec3 c = p;
+  double d = std::numeric_limits<double>::infinity();
+  if (piece.is_box) {
+    d = std::sqrt(box_surface_closest(piece, p, c));
+  } else if (piece.mesh_W.triangles.size() <= kBruteForceTriangles) {
+    for (const auto& t : piece.mesh_W.triangles) {
+      const Vec3 q = closest_point_on_triangle(p, piece.mesh_W.vertices[t[0]], piece.mesh_W.vertices[t[1]],
+                                               piece.mesh_W.vertices[t[2]]);
+      const double e = (q - p).norm();
+      if (e < d) {
+        d = e;
+        c = q;
+      }
+    }
+  } else {  // a large mesh: the BVH query, out to the far corner of the piece's box
+    std::vector<PieceHit> hits;
+    const double reach = box_distance(piece.bounds, p) + (piece.bounds.hi - piece.bounds.lo).norm();
+    nearby_pieces(p, reach, hits);
+    for (const PieceHit& h : hits)
+      if (h.piece == k && h.distance_m < d) {
+        d = h.distance_m;
+        c = h.closest_W;
+      }
+  }
+  if (closest_W) *closest_W = c;
+  return piece_contains(piece, p) ? -d : d;
+}
+
 void EnvironmentGeometry::build_field() const {
   if (field_ready_.load(std::memory_order_acquire)) return;
   std::call_once(field_once_, [this] {

@@ -70,6 +70,11 @@ class EnvironmentGeometry {
   };
   void nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const;
 
+  /// Distance from p to the surface of piece k (negative inside it), and the nearest surface point: closed
+  /// form for boxes, every triangle for small meshes, the BVH for large ones.
+  double piece_signed_distance(int k, const Vec3& p, Vec3* closest_W = nullptr) const;
+  static constexpr size_t kBruteForceTriangles = 256;
+
   /// A lower bound of min(signed_distance(p), cap) that is also <= 0 inside obstacles, O(1) from the distance
   /// field (built on first call): the value at the nearest node minus the distance to that node (the signed
   /// distance is 1-Lipschitz). Beyond the grid, the distance to the obstacles' bounding box.

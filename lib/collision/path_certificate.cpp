@@ -113,9 +113,19 @@ void least_clearance(const PathCertifier& certifier, const std::vector<Eigen::Ve
   }
 }
 
-bool no_less(const std::vector<double>& now, const std::vector<double>& before) {
-  for (size_t l = 0; l < now.size(); ++l)
-    if (now[l] < before[l] - 1e-9) return false;
+/// At every point p[i] .. p[j - 1], every link's clearance lower bound (capped at keep_m) is at least
+/// before[l] (less 1e-9); stops at the first point where one is not.
+bool keeps_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
+                     double keep_m, const std::vector<double>& before) {
+  const CollisionWorld& world = certifier.world();
+  thread_local FigureState state;
+  thread_local std::vector<DistanceBound> bounds;
+  for (int k = i; k < j; ++k) {
+    forward_kinematics(world.figure(), p[k], state);
+    world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
+    for (size_t l = 0; l < before.size(); ++l)
+      if (std::min(keep_m, bounds[l].lower_m) < before[l] - 1e-9) return false;
+  }
   return true;
 }
 
@@ -124,7 +134,7 @@ bool no_less(const std::vector<double>& now, const std::vector<double>& before) 
 int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, Rng& rng,
                   double keep_m) {
   int taken = 0;
-  std::vector<double> old_least, new_least;
+  std::vector<double> old_least;
   for (int t = 0; t < tries && path.size() > 2; ++t) {
     const int n = static_cast<int>(path.size());
     int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
@@ -134,8 +144,7 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);
       const std::vector<Eigen::VectorXd> along = resample_path({path[i], path[j]}, kShortcutClearanceStep, true);
-      least_clearance(certifier, along, 1, static_cast<int>(along.size()) - 1, keep_m, new_least);
-      if (!no_less(new_least, old_least)) continue;
+      if (!keeps_clearance(certifier, along, 1, static_cast<int>(along.size()) - 1, keep_m, old_least)) continue;
     }
     path.erase(path.begin() + i + 1, path.begin() + j);
     ++taken;
@@ -148,7 +157,7 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   int taken = 0;
   if (path.size() < 3) return 0;
   const int dofs = static_cast<int>(path.front().size());
-  std::vector<double> old_least, new_least;
+  std::vector<double> old_least;
   std::vector<Eigen::VectorXd> trial;
   for (int t = 0; t < tries; ++t) {
     const int n = static_cast<int>(path.size());
@@ -179,8 +188,7 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
     if (!free) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);
-      least_clearance(certifier, trial, 1, j - i, keep_m, new_least);
-      if (!no_less(new_least, old_least)) continue;
+      if (!keeps_clearance(certifier, trial, 1, j - i, keep_m, old_least)) continue;
     }
     std::copy(trial.begin(), trial.end(), path.begin() + i);
     ++taken;

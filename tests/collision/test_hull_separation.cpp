@@ -1,6 +1,8 @@
-// Separating planes between convex hulls (collision/hull_separation.h) against the exact CGAL answer.
+// Separating planes between convex hulls (collision/hull_separation.h) and per-piece distances, against
+// the exact CGAL answers.
 #include <gtest/gtest.h>
 
+#include "collision/environment_geometry.h"
 #include "collision/hull_separation.h"
 #include "core/rng.h"
 #include "geometry/exact_geometry.h"
@@ -87,6 +89,41 @@ TEST(HullSeparation, AMarginWiderThanTheGapIsNotProven) {
   X_WB.translation() = Vec3(0.3, 0.2, 0);  // overlap
   EXPECT_FALSE(hulls_apart(cube, Pose::Identity(), cube, X_WB, 1e-9));
   EXPECT_EQ(hull_relation(cube, Pose::Identity(), cube, X_WB, 1e-9), HullRelation::overlap);
+}
+
+}  // namespace
+}  // namespace anthroplan
+
+namespace anthroplan {
+namespace {
+
+TEST(PieceSignedDistance, MatchesTheExactSurfaceDistanceAndTheInsideTest) {
+  // A rotated box (closed form), a cylinder and a sphere (meshes, every triangle).
+  Environment env;
+  Pose X = Pose::Identity();
+  X.linear() = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  env.obstacles.push_back({"box", {{Shape::box(Vec3(0.4, 0.2, 0.3)), X}}});
+  X.translation() = Vec3(0.8, 0, 0);
+  env.obstacles.push_back({"cylinder", {{Shape::cylinder(0.1, 0.5), X}}});
+  X.translation() = Vec3(0, 0.8, 0);
+  env.obstacles.push_back({"sphere", {{Shape::sphere(0.15), X}}});
+  const EnvironmentGeometry geometry(env);
+  Rng rng(4);
+  int inside = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec3 p(rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 0.5));
+    for (int k = 0; k < static_cast<int>(geometry.pieces().size()); ++k) {
+      const ObstaclePiece& piece = geometry.pieces()[k];
+      Vec3 closest;
+      const double d = geometry.piece_signed_distance(k, p, &closest);
+      const bool in = piece.exact->contains(p);
+      inside += in;
+      EXPECT_EQ(d < 0, in) << "piece " << k << " point " << p.transpose();
+      EXPECT_NEAR(std::abs(d), piece.exact->surface_distance(p), 1e-9);
+      EXPECT_NEAR((closest - p).norm(), std::abs(d), 1e-9);
+    }
+  }
+  EXPECT_GT(inside, 50);
 }
 
 }  // namespace
