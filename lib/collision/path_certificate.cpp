@@ -98,35 +98,41 @@ std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& p
 
 namespace {
 
-/// Per link of the certifier's query, the least of keep_m and its clearance lower bound
-/// (CollisionWorld::link_clearance_lower_bounds) over the points p[i] .. p[j - 1].
-void least_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
-                     double keep_m, std::vector<double>& least) {
+/// Calls visit(bounds) with the links' clearance lower bounds (CollisionWorld::link_clearance_lower_bounds,
+/// cutoff keep_m) at each point p[i] .. p[j - 1], in order, until it returns false; returns whether it never did.
+template <class Visit>
+bool each_point_bounds(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
+                       double keep_m, Visit visit) {
   const CollisionWorld& world = certifier.world();
   thread_local FigureState state;
   thread_local std::vector<DistanceBound> bounds;
-  least.assign(certifier.query().environment_links().size(), keep_m);
   for (int k = i; k < j; ++k) {
     forward_kinematics(world.figure(), p[k], state);
     world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
-    for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
+    if (!visit(bounds)) return false;
   }
+  return true;
+}
+
+/// Per link of the certifier's query, the least of keep_m and its clearance lower bound over p[i] .. p[j - 1].
+void least_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
+                     double keep_m, std::vector<double>& least) {
+  least.assign(certifier.query().environment_links().size(), keep_m);
+  each_point_bounds(certifier, p, i, j, keep_m, [&](const std::vector<DistanceBound>& bounds) {
+    for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
+    return true;
+  });
 }
 
 /// At every point p[i] .. p[j - 1], every link's clearance lower bound (capped at keep_m) is at least
 /// before[l] (less 1e-9); stops at the first point where one is not.
 bool keeps_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
                      double keep_m, const std::vector<double>& before) {
-  const CollisionWorld& world = certifier.world();
-  thread_local FigureState state;
-  thread_local std::vector<DistanceBound> bounds;
-  for (int k = i; k < j; ++k) {
-    forward_kinematics(world.figure(), p[k], state);
-    world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
+  return each_point_bounds(certifier, p, i, j, keep_m, [&](const std::vector<DistanceBound>& bounds) {
     for (size_t l = 0; l < before.size(); ++l)
       if (std::min(keep_m, bounds[l].lower_m) < before[l] - 1e-9) return false;
-  }
-  return true;
+    return true;
+  });
 }
 
 }  // namespace
