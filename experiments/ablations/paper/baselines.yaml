@@ -1,9 +1,10 @@
 # Ablation (baselines, paper profile): anthroplan (defaults) against OMPL's planners on the same collision checker and certificate.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, three seeds, 10 s per run (the budget of the quick and generated profiles and of
+# MotionBenchMaker's own comparisons), make paper PROFILE=paper. About half an hour on 2 cores.
 format: anthroplan-sweep/1
 name: baselines-paper
-time_limit_s: 30
+time_limit_s: 10
 memory_limit_mb: 6000
 problems:
   - data/problems/human_simple.yaml

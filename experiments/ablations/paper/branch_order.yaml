@@ -1,6 +1,8 @@
 # Ablation (branch_order, paper profile): the order of the branches after the spine (the control algorithm's depth-first walk).
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
+# runs of the quick profiles with two seeds agree), so the statistics are over problems.
 # bomb_robot_clutter_paper_groups is left out: its groups file fixes the grouping and the order.
 format: anthroplan-sweep/1
 name: branch_order-paper
@@ -30,4 +32,4 @@ settings:
   - {label: right-left-head, args: [--branch-order, "right_arm,left_arm,head,right_leg,left_leg"]}
   - {label: left-right-head, args: [--branch-order, "left_arm,right_arm,head,right_leg,left_leg"]}
   - {label: head-right-left, args: [--branch-order, "head,right_arm,left_arm,right_leg,left_leg"]}
-seeds: [1, 2, 3]
+seeds: [1]

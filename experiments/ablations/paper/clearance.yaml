@@ -1,6 +1,8 @@
 # Ablation (clearance, paper profile): the clearance variable, 0 to 4 cells (relaxed one cell at a time when no path exists).
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
+# runs of the quick profiles with two seeds agree), so the statistics are over problems.
 format: anthroplan-sweep/1
 name: clearance-paper
 time_limit_s: 30
@@ -32,4 +34,4 @@ settings:
   - {label: "2", args: [--clearance, 2]}
   - {label: "3", args: [--clearance, 3]}
   - {label: "4", args: [--clearance, 4]}
-seeds: [1, 2, 3]
+seeds: [1]

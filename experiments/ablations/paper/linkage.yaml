@@ -1,6 +1,8 @@
 # Ablation (linkage, paper profile): what the first (base) group checks: the paper's Figure 3 options.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
+# runs of the quick profiles with two seeds agree), so the statistics are over problems.
 # Mobile-base problems only: the Baxter problems have no base group.
 format: anthroplan-sweep/1
 name: linkage-paper
@@ -30,4 +32,4 @@ settings:
   - {label: full_torso, args: [--first-group-linkage, full_torso]}
   - {label: upright_thickness, args: [--first-group-linkage, upright_thickness]}
   - {label: minimum_dimension, args: [--first-group-linkage, minimum_dimension]}
-seeds: [1, 2, 3]
+seeds: [1]

@@ -1,6 +1,8 @@
 # Ablation (parameter, paper profile): the parameter of each group: nontemporal (the preceding group may back up; default) or temporal.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
+# runs of the quick profiles with two seeds agree), so the statistics are over problems.
 format: anthroplan-sweep/1
 name: parameter-paper
 time_limit_s: 30
@@ -29,4 +31,4 @@ planners: [cgroups]
 settings:
   - {label: nontemporal, args: [--parameter, nontemporal]}
   - {label: temporal, args: [--parameter, temporal]}
-seeds: [1, 2, 3]
+seeds: [1]

@@ -1,6 +1,8 @@
 # Ablation (resolution, paper profile): grid resolution: cells per axis of every group grid.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, three seeds, 30 s per run (make paper PROFILE=paper). Hours on 2 cores.
+# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
+# runs of the quick profiles with two seeds agree), so the statistics are over problems.
 format: anthroplan-sweep/1
 name: resolution-paper
 time_limit_s: 30
@@ -31,4 +33,4 @@ settings:
   - {label: "24", args: [--resolution, 24]}
   - {label: "32", args: [--resolution, 32]}
   - {label: "48", args: [--resolution, 48]}
-seeds: [1, 2, 3]
+seeds: [1]
