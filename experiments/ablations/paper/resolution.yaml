@@ -1,8 +1,8 @@
 # Ablation (resolution, paper profile): grid resolution: cells per axis of every group grid.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
 # problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
-# eight cgroups ablations. One seed: the planner is deterministic (the seed only seeds local repair, and the
-# runs of the quick profiles with two seeds agree), so the statistics are over problems.
+# eight cgroups ablations. One seed: the planner's own path does not depend on it (the seed
+# seeds only the local repair and the smoothing's shortcut sampler), so the statistics are over problems.
 format: anthroplan-sweep/1
 name: resolution-paper
 time_limit_s: 30
