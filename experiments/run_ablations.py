@@ -69,7 +69,8 @@ def main(argv=None):
         except run_sweep.SweepError as e:
             print(f"run_ablations: {e}", file=sys.stderr)
             return 2
-        todo = len([r for r in runs if r["id"] not in run_sweep.done_ids(os.path.join(out, "records.jsonl"))])
+        done = run_sweep.done_ids(os.path.join(out, "records.jsonl"))
+        todo = len([r for r in runs if r["id"] not in done])
         if todo:
             os.makedirs(out, exist_ok=True)
             with open(os.path.join(out, "provenance.jsonl"), "a") as f:
