@@ -18,7 +18,7 @@ anthroplan_test(test_geometry SOURCES geometry/test_shape.cpp geometry/test_mesh
   LIBS anthroplan_geometry)
 anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.cpp LIBS anthroplan_model)
 anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collision/test_fast_vs_exact.cpp
-  collision/test_motion_bound.cpp collision/test_ray_caster.cpp collision/test_hull_separation.cpp
+  collision/test_motion_bound.cpp collision/test_ray_caster.cpp collision/test_hull_separation.cpp collision/test_distance_field.cpp
   LIBS anthroplan_scene)
 anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
 anthroplan_test(test_cspace SOURCES cspace/test_group_search.cpp LIBS anthroplan_cspace)

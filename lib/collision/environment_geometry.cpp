@@ -415,37 +415,55 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
       f.bricks[b].store(dc > 0 ? f.saturated_free.get() : f.saturated_inside.get(), std::memory_order_release);
       return;
     }
-    // Only pieces within cap of some node matter. When those are all closed-form boxes, each node's value is
-    // computed from them alone: the same value signed_distance gives (it is a minimum over pieces, and a
-    // farther piece neither is nearer than cap nor holds the node), without scanning every piece.
+    // Only pieces within cap of some node matter (a farther piece neither comes nearer than cap nor holds a
+    // node), so each node's value is computed from those alone: the same value signed_distance(p, cap) gives
+    // (a minimum over pieces, clamped to +-cap), without scanning every piece. Boxes are closed-form; other
+    // pieces go through Embree, whose search radius is the previous node's distance plus the step to this
+    // node (the unsigned distance to the obstacles' surfaces is 1-Lipschitz), so the nearest triangle is
+    // still found and fewer are visited.
     auto values = std::make_unique<float[]>(B * B * B);
-    std::vector<int> near_boxes;
-    bool near_mesh = false;
-    for (size_t i = 0; i < pieces_.size() && !near_mesh; ++i) {
+    std::vector<int> near_boxes, near_others;
+    for (size_t i = 0; i < pieces_.size(); ++i) {
       if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
-      if (pieces_[i].is_box) near_boxes.push_back(static_cast<int>(i));
-      else near_mesh = true;
+      (pieces_[i].is_box ? near_boxes : near_others).push_back(static_cast<int>(i));
     }
     const double cap = settings_.cap_m;
-    auto value_at = [&](const Vec3& p) {
-      if (near_mesh) return std::clamp(signed_distance(p, cap), -cap, cap);
-      bool in = false;
+    // The unsigned distance (to the surfaces within cap, +infinity when none) and the sign of node p; the
+    // surface lies within `radius` of p, or farther than cap.
+    auto distance_at = [&](const Vec3& p, double radius, bool& in) {
+      in = false;
       double best_sq = std::numeric_limits<double>::infinity();
       for (int b : near_boxes) {
         const ObstaclePiece& piece = pieces_[b];
         in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
         Vec3 c;
-        best_sq = std::min(best_sq, box_surface_closest(piece, p, c));
+        const double d2 = box_surface_closest(piece, p, c);
+        if (d2 <= cap * cap) best_sq = std::min(best_sq, d2);
       }
-      if (!(best_sq <= cap * cap)) return in ? -cap : cap;
-      const double d = std::sqrt(best_sq);
-      return in ? -d : d;
+      if (!near_others.empty()) {
+        for (int o : near_others)
+          in = in || (box_contains(pieces_[o].bounds, p) && piece_contains(pieces_[o], p));
+        QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, best_sq, Vec3::Zero()};
+        point_query(embree_->scene, p, std::min({cap, radius, std::sqrt(best_sq)}), extent_, closest_point_callback,
+                    &s);
+        best_sq = s.best_sq;
+      }
+      return std::sqrt(best_sq);
     };
+    double last_distance = std::numeric_limits<double>::infinity();
+    Vec3 last_node = centre;
     for (int k = 0; k < B; ++k)
       for (int j = 0; j < B; ++j)
         for (int i = 0; i < B; ++i) {
           const Vec3 p = f.origin + f.h * Vec3(x0 + i, y0 + j, z0 + k);
-          values[(k * B + j) * B + i] = static_cast<float>(value_at(p) - kFieldSlack_m);
+          // 1e-9 m covers the rounding of the two distances.
+          const double radius = last_distance + (p - last_node).norm() + 1e-9;
+          bool in = false;
+          const double d = distance_at(p, radius, in);
+          last_distance = d;
+          last_node = p;
+          const double value = d <= cap ? (in ? -d : d) : (in ? -cap : cap);
+          values[(k * B + j) * B + i] = static_cast<float>(value - kFieldSlack_m);
         }
     f.storage[b] = std::move(values);
     f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
