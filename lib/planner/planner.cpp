@@ -327,6 +327,29 @@ class Planner {
     return world_.make_query(links, pairs);
   }
 
+  /// Group k's query split in two: the links and link pairs that none of group k's own joints moves, whose
+  /// poses in its grid depend on the parameter t alone (earlier groups played back, later ones with their
+  /// lookahead progress), and the rest. The first part has one verdict per slice of t; the second is what a
+  /// cell must still check. `per_slice_any`: the first part is not empty.
+  struct SplitQuery {
+    CollisionQuery per_slice, per_cell;
+    bool per_slice_any = false;
+  };
+  SplitQuery split_query(int k, const CollisionQuery& query) const {
+    auto moved = [&](int l) {
+      for (int d : groups_[k].dofs)
+        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) return true;
+      return false;
+    };
+    std::vector<int> slice_links, cell_links;
+    std::vector<std::pair<int, int>> slice_pairs, cell_pairs;
+    for (int l : query.environment_links()) (moved(l) ? cell_links : slice_links).push_back(l);
+    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? cell_pairs : slice_pairs).emplace_back(a, b);
+    const bool any = !slice_links.empty() || !slice_pairs.empty();
+    return {world_.make_query(std::move(slice_links), std::move(slice_pairs)),
+            world_.make_query(std::move(cell_links), std::move(cell_pairs)), any};
+  }
+
   void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
     const int n = static_cast<int>(groups_.size());
     paths_.clear();
@@ -399,11 +422,47 @@ class Planner {
         for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
         return q;
       };
+      // With a parameter and lookahead, the links the group's joints do not move (other branches' later
+      // links) are checked once per slice of t: a slice where they collide is forbidden whole, and a cell
+      // at a slice's t checks only the rest. The verdicts are those of the whole query (each is an "any
+      // pair collides"), so the map is the same. Points off the slices' t (the pinned start and goal, the
+      // straight line's samples) check the whole query.
+      std::vector<double> slice_t;
+      std::vector<char> slice_blocked;
+      SplitQuery split;
+      if (lookahead && g.has_parameter && &checker == &world_) {
+        split = split_query(k, query);
+        if (split.per_slice_any) {
+          const GridAxis& a = grid.axes()[0];
+          for (int i = 0; i < a.cells; ++i) {
+            std::vector<double> p = from;
+            p[0] = a.lo + (i + 0.5) * (a.hi - a.lo) / a.cells;  // as CspaceGrid::centre
+            FigureState state;
+            forward_kinematics(figure_, configuration(p), state);
+            slice_t.push_back(p[0]);
+            slice_blocked.push_back(checker.in_collision(state, split.per_slice));
+          }
+        }
+      }
       auto forbidden = [&](const std::vector<double>& p) {
+        const CollisionQuery* q = &query;
+        if (!slice_t.empty()) {
+          const GridAxis& a = grid.axes()[0];
+          const int i = std::clamp(static_cast<int>(std::floor((p[0] - a.lo) / (a.hi - a.lo) * a.cells)), 0, a.cells - 1);
+          if (p[0] == slice_t[i]) {
+            if (slice_blocked[i]) return true;
+            q = &split.per_cell;
+          }
+        }
         FigureState state;
         forward_kinematics(figure_, configuration(p), state);
-        return checker.in_collision(state, query);
+        return checker.in_collision(state, *q);
       };
+      // An interior slice forbidden whole cuts the grid in two (every step moves t by at most one slice):
+      // the guess fails without a search.
+      int cut_slice = -1;
+      for (int i = 1; i + 1 < static_cast<int>(slice_blocked.size()) && cut_slice < 0; ++i)
+        if (slice_blocked[i]) cut_slice = i;
       // A box of the group's Cspace is free when, at its centre, every checked link keeps more clearance
       // than it can move within the box: its own joints by the box's half-widths, earlier groups' joints as
       // far as their paths take them over the box's range of t, and lookahead joints with their progress.
@@ -444,6 +503,10 @@ class Planner {
           picture.classify_all(forbidden, s.threads);
           settings_.on_group_search(GroupSnapshot{k, &g, &picture, &found, lookahead, "straight_line"});
         }
+      } else if (cut_slice >= 0) {
+        std::ostringstream why;
+        why << "the later groups' links collide at t = " << slice_t[cut_slice] << " whatever the group's joints";
+        found.failure = why.str();
       } else {
         // (The motion bound is of the planning world: not for a linkage's own world.)
         const bool blocks = settings_.block_classification && &checker == &world_;

@@ -1,6 +1,8 @@
 // The Cspace-group planner on constructed trees and on the shipped problems.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -152,9 +154,18 @@ TEST(Planner, EveryShippedProblemIsSolvedWithACertifiedTrajectory) {
 TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   const Problem p = load_problem(test::kData + "/problems/two_apertures.yaml");
   PlannerSettings s;
+  std::vector<std::string> lines;
+  s.progress = [&](const std::string& line) { lines.push_back(line); };
   const PlanResult a = plan(p, s);
   ASSERT_EQ(a.status, "solved") << a.failure_reason;
   EXPECT_GT(a.repairs, 0);
+  // The right arm's guess with the later joints moving: the left arm's straight line meets the wall
+  // whatever the right arm does, which one check per slice of t shows before any cell is classified.
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.find("(0 cells classified): the later groups' links collide at t = ") != std::string::npos &&
+           l.find("whatever the group's joints") != std::string::npos;
+  }));
+  s.progress = nullptr;
   const PlanResult b = plan(p, s);
   ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
   for (size_t i = 0; i < a.trajectory.size(); ++i) EXPECT_EQ(a.trajectory[i], b.trajectory[i]);
