@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -158,28 +159,33 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
       piece.convex = piece.exact->closed() && piece.mesh_W.is_convex();
       if (piece.convex) piece.planes = face_planes(piece.mesh_W);
       piece.bounds = piece.mesh_W.bounds();
+      piece.box_centre = s.X_FS.translation();
+      piece.box_axes = s.X_FS.linear();
       if (s.shape.type == ShapeType::box) {
         piece.is_box = true;
-        piece.box_centre = s.X_FS.translation();
-        piece.box_axes = s.X_FS.linear();
         piece.box_half = 0.5 * s.shape.size;
+      } else if (s.shape.type == ShapeType::cylinder) {
+        piece.is_prism = true;
+        piece.prism_apothem = s.shape.radius;
+        piece.prism_half_side = s.shape.radius * std::tan(M_PI / kCylinderSides);
+        piece.prism_half_length = 0.5 * s.shape.length;
       }
       bounds_.extend(piece.bounds);
       pieces_.push_back(std::move(piece));
     }
-  // Closed-form boxes pay off while a linear scan over them is cheap.
-  constexpr size_t kMaxClosedFormBoxes = 64;
+  // Closed-form pieces pay off while a linear scan over them is cheap.
+  constexpr size_t kMaxClosedFormPieces = 64;
   for (size_t i = 0; i < pieces_.size(); ++i)
-    if (pieces_[i].is_box) box_pieces_.push_back(static_cast<int>(i));
-  if (box_pieces_.size() > kMaxClosedFormBoxes) {
-    for (int i : box_pieces_) pieces_[i].is_box = false;
-    box_pieces_.clear();
+    if (pieces_[i].closed_form()) closed_form_pieces_.push_back(static_cast<int>(i));
+  if (closed_form_pieces_.size() > kMaxClosedFormPieces) {
+    for (int i : closed_form_pieces_) pieces_[i].is_box = pieces_[i].is_prism = false;
+    closed_form_pieces_.clear();
   }
   embree_->device = rtcNewDevice("threads=1");
   if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
   embree_->scene = rtcNewScene(embree_->device);
   for (size_t i = 0; i < pieces_.size(); ++i) {
-    if (pieces_[i].is_box) continue;
+    if (pieces_[i].closed_form()) continue;
     embree_empty_ = false;
     const TriangleMesh& m = pieces_[i].mesh_W;
     RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -231,18 +237,64 @@ double box_surface_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closest)
   return depth * depth;
 }
 
+/// The same for a cylinder's prism: a regular polygon (vertices at angles 2 pi i / sides, as
+/// geometry/shape.h builds it) times the length. A point's polar angle picks the side it faces (outside, the
+/// nearest point of the polygon lies on that side; inside, that side's line is the nearest), and the
+/// distance to a product of two convex sets is the root of the sum of the squared distances to each.
+double prism_surface_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closest) {
+  const Vec3 l = b.box_axes.transpose() * (p - b.box_centre);
+  // The side's outward normal, at angle (k + 1/2) 2 pi / sides.
+  struct Normals {
+    std::array<double, kCylinderSides> c, s;
+    Normals() {
+      for (int k = 0; k < kCylinderSides; ++k) {
+        c[k] = std::cos((k + 0.5) * 2.0 * M_PI / kCylinderSides);
+        s[k] = std::sin((k + 0.5) * 2.0 * M_PI / kCylinderSides);
+      }
+    }
+  };
+  static const Normals normals;
+  const int k = static_cast<int>(std::floor(std::atan2(l.y(), l.x()) * (kCylinderSides / (2.0 * M_PI))));
+  const int side = ((k % kCylinderSides) + kCylinderSides) % kCylinderSides;
+  const double c = normals.c[side], s = normals.s[side];
+  const double u = c * l.x() + s * l.y(), v = -s * l.x() + c * l.y();  // along the normal, along the side
+  const double a = b.prism_apothem, hz = b.prism_half_length;
+  double cu = u, cv = v, cz = l.z(), d2;
+  if (u > a || std::abs(l.z()) > hz) {  // outside: the nearest point of the polygon, the nearest height
+    if (u > a) {
+      cu = a;
+      cv = std::clamp(v, -b.prism_half_side, b.prism_half_side);
+    }
+    cz = std::clamp(l.z(), -hz, hz);
+    d2 = (u - cu) * (u - cu) + (v - cv) * (v - cv) + (l.z() - cz) * (l.z() - cz);
+  } else if (a - u <= hz - std::abs(l.z())) {  // inside, nearer the side
+    cu = a;
+    d2 = (a - u) * (a - u);
+  } else {  // inside, nearer an end
+    cz = l.z() >= 0 ? hz : -hz;
+    d2 = (cz - l.z()) * (cz - l.z());
+  }
+  closest = b.box_centre + b.box_axes * Vec3(c * cu - s * cv, s * cu + c * cv, cz);
+  return d2;
+}
+
+/// A closed-form piece's (box or prism) nearest surface point to p, and its squared distance.
+double closed_form_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closest) {
+  return b.is_box ? box_surface_closest(b, p, closest) : prism_surface_closest(b, p, closest);
+}
+
 }  // namespace
 
 double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
   const bool in = inside(p);
   if (pieces_.empty()) return std::numeric_limits<double>::infinity();
   QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
-  for (int i : box_pieces_) {
+  for (int i : closed_form_pieces_) {
     const ObstaclePiece& b = pieces_[i];
     const double cull = box_distance(b.bounds, p);
     if (cull > max_m || cull * cull >= s.best_sq) continue;
     Vec3 c;
-    const double d2 = box_surface_closest(b, p, c);
+    const double d2 = closed_form_closest(b, p, c);
     if (d2 < s.best_sq && d2 <= max_m * max_m) {
       s.best_sq = d2;
       s.closest = c;
@@ -284,11 +336,16 @@ bool any_within_callback(RTCPointQueryFunctionArguments* args) {
 }  // namespace
 
 bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
-  for (int i : box_pieces_) {
+  for (int i : closed_form_pieces_) {
     const ObstaclePiece& b = pieces_[i];
     if (box_distance(b.bounds, p) > r) continue;
-    const Vec3 l = b.box_axes.transpose() * (p - b.box_centre);
-    if ((l.cwiseAbs() - b.box_half).cwiseMax(0.0).squaredNorm() <= r * r) return false;  // inside counts as 0
+    if (b.is_box) {
+      const Vec3 l = b.box_axes.transpose() * (p - b.box_centre);
+      if ((l.cwiseAbs() - b.box_half).cwiseMax(0.0).squaredNorm() <= r * r) return false;  // inside counts as 0
+    } else {
+      Vec3 c;
+      if (closed_form_closest(b, p, c) <= r * r || piece_contains(b, p)) return false;
+    }
   }
   if (embree_empty_) return true;
   AnyWithinState s{&pieces_, &embree_->geometry_piece, p, r * r, false};
@@ -296,7 +353,7 @@ bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
   if (s.hit) return false;
   // No surface within r: p is outside every other piece, or more than r deep inside one.
   for (const ObstaclePiece& piece : pieces_) {
-    if (!piece.is_box && box_contains(piece.bounds, p) && piece_contains(piece, p)) return false;
+    if (!piece.closed_form() && box_contains(piece.bounds, p) && piece_contains(piece, p)) return false;
   }
   return true;
 }
@@ -304,10 +361,10 @@ bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
 void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector<PieceHit>& hits) const {
   hits.clear();
   if (pieces_.empty()) return;
-  for (int i : box_pieces_) {
+  for (int i : closed_form_pieces_) {
     if (box_distance(pieces_[i].bounds, p) > max_m) continue;
     Vec3 c;
-    const double d = std::sqrt(box_surface_closest(pieces_[i], p, c));
+    const double d = std::sqrt(closed_form_closest(pieces_[i], p, c));
     hits.push_back({i, d, c, false});
   }
   PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
@@ -326,8 +383,8 @@ double EnvironmentGeometry::piece_signed_distance(int k, const Vec3& p, Vec3* cl
   const ObstaclePiece& piece = pieces_[k];
   Vec3 c = p;
   double d = std::numeric_limits<double>::infinity();
-  if (piece.is_box) {
-    d = std::sqrt(box_surface_closest(piece, p, c));
+  if (piece.closed_form()) {
+    d = std::sqrt(closed_form_closest(piece, p, c));
   } else if (piece.mesh_W.triangles.size() <= kBruteForceTriangles) {
     for (const auto& t : piece.mesh_W.triangles) {
       const Vec3 q = closest_point_on_triangle(p, piece.mesh_W.vertices[t[0]], piece.mesh_W.vertices[t[1]],
@@ -417,15 +474,15 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
     }
     // Only pieces within cap of some node matter (a farther piece neither comes nearer than cap nor holds a
     // node), so each node's value is computed from those alone: the same value signed_distance(p, cap) gives
-    // (a minimum over pieces, clamped to +-cap), without scanning every piece. Boxes are closed-form; other
-    // pieces go through Embree, whose search radius is the previous node's distance plus the step to this
-    // node (the unsigned distance to the obstacles' surfaces is 1-Lipschitz), so the nearest triangle is
-    // still found and fewer are visited.
+    // (a minimum over pieces, clamped to +-cap), without scanning every piece. Boxes and cylinders are
+    // closed-form; other pieces go through Embree, whose search radius is the previous node's distance plus
+    // the step to this node (the unsigned distance to the obstacles' surfaces is 1-Lipschitz), so the
+    // nearest triangle is still found and fewer are visited.
     auto values = std::make_unique<float[]>(B * B * B);
-    std::vector<int> near_boxes, near_others;
+    std::vector<int> near_closed_form, near_others;
     for (size_t i = 0; i < pieces_.size(); ++i) {
       if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
-      (pieces_[i].is_box ? near_boxes : near_others).push_back(static_cast<int>(i));
+      (pieces_[i].closed_form() ? near_closed_form : near_others).push_back(static_cast<int>(i));
     }
     const double cap = settings_.cap_m;
     // The unsigned distance (to the surfaces within cap, +infinity when none) and the sign of node p; the
@@ -433,11 +490,11 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
     auto distance_at = [&](const Vec3& p, double radius, bool& in) {
       in = false;
       double best_sq = std::numeric_limits<double>::infinity();
-      for (int b : near_boxes) {
+      for (int b : near_closed_form) {
         const ObstaclePiece& piece = pieces_[b];
         in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
         Vec3 c;
-        const double d2 = box_surface_closest(piece, p, c);
+        const double d2 = closed_form_closest(piece, p, c);
         if (d2 <= cap * cap) best_sq = std::min(best_sq, d2);
       }
       if (!near_others.empty()) {

@@ -28,11 +28,16 @@ struct ObstaclePiece {
   bool convex = false;              ///< closed and convex: the inside test is a plane test
   std::vector<Eigen::Vector4d> planes;  ///< outward face planes n·p <= d of a convex piece (n, d)
   Aabb bounds;
-  /// A box primitive: distances to it are computed in closed form (centre, axes as columns, half extents).
+  /// A box or a cylinder primitive: distances to it are computed in closed form. Frame: centre and axes (as
+  /// columns; a cylinder's along the third). A box's half extents; a cylinder's circumscribing prism
+  /// (geometry/shape.h: kCylinderSides sides): apothem (the cylinder's radius), half side, half length.
   bool is_box = false;
+  bool is_prism = false;
+  bool closed_form() const { return is_box || is_prism; }
   Vec3 box_centre = Vec3::Zero();
   Eigen::Matrix3d box_axes = Eigen::Matrix3d::Identity();
   Vec3 box_half = Vec3::Zero();
+  double prism_apothem = 0.0, prism_half_side = 0.0, prism_half_length = 0.0;
 };
 
 class EnvironmentGeometry {
@@ -102,8 +107,9 @@ class EnvironmentGeometry {
   [[gnu::noinline]] const float* compute_brick(size_t b, int x, int y, int z) const;
 
   std::vector<ObstaclePiece> pieces_;
-  /// Box pieces answered in closed form (when there are few); every other piece is in the Embree scene.
-  std::vector<int> box_pieces_;
+  /// Box and cylinder pieces answered in closed form (when there are few); every other piece is in the Embree
+  /// scene.
+  std::vector<int> closed_form_pieces_;
   bool embree_empty_ = true;
   Aabb bounds_;
   double extent_ = 0.0;  ///< largest |coordinate| of the obstacles (for float rounding bounds)

@@ -184,7 +184,7 @@ TriangleMesh circumscribing_polyhedron(const Shape& shape) {
     case ShapeType::box:
       return box_mesh(shape.size);
     case ShapeType::cylinder:
-      return cylinder_mesh(shape.radius, shape.length, 32);
+      return cylinder_mesh(shape.radius, shape.length, kCylinderSides);
     case ShapeType::sphere: {
       TriangleMesh m = unit_icosphere(2);
       // Scale so that every face plane is at least `radius` from the centre.

@@ -56,8 +56,12 @@ struct PlacedShape {
   Pose X_FS = Pose::Identity();
 };
 
+/// Sides of the prism a cylinder is checked as: a regular polygon with vertices at angles 2 pi i / sides and
+/// the cylinder's circle inscribed, times the cylinder's length along z.
+constexpr int kCylinderSides = 32;
+
 /// A closed polyhedron, in S, that contains the shape: boxes and meshes as they are, cylinders as a
-/// circumscribing 32-gon prism, spheres as a circumscribing subdivided icosahedron. Free for the polyhedron
+/// circumscribing kCylinderSides-gon prism, spheres as a circumscribing subdivided icosahedron. Free for the polyhedron
 /// implies free for the real shape; the polyhedron exceeds the shape by at most 0.5% of the radius
 /// (cylinder) or 2% (sphere).
 TriangleMesh circumscribing_polyhedron(const Shape& shape);

@@ -75,7 +75,9 @@ TEST(DistanceField, BoundsHoldTheExactDistance) {
     EXPECT_GE(upper, exact - 1e-12) << p.transpose();
     proved_inside += upper < 0;
     const double r = rng.uniform(0, 0.2);
-    if (geometry.clear_of(p, r)) EXPECT_GT(exact, r) << p.transpose();
+    if (geometry.clear_of(p, r)) {
+      EXPECT_GT(exact, r) << p.transpose();
+    }
   }
   EXPECT_GT(proved_inside, 100);
 }

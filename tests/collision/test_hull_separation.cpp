@@ -98,7 +98,7 @@ namespace anthroplan {
 namespace {
 
 TEST(PieceSignedDistance, MatchesTheExactSurfaceDistanceAndTheInsideTest) {
-  // A rotated box (closed form), a cylinder and a sphere (meshes, every triangle).
+  // A rotated box and a rotated cylinder (closed form), and a sphere (a mesh: every triangle).
   Environment env;
   Pose X = Pose::Identity();
   X.linear() = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
@@ -110,8 +110,11 @@ TEST(PieceSignedDistance, MatchesTheExactSurfaceDistanceAndTheInsideTest) {
   const EnvironmentGeometry geometry(env);
   Rng rng(4);
   int inside = 0;
-  for (int i = 0; i < 3000; ++i) {
-    const Vec3 p(rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 0.5));
+  for (int i = 0; i < 6000; ++i) {
+    // Half the points anywhere, half near the cylinder (its sides, edges and ends: closed form too).
+    const Vec3 p = i % 2 ? Vec3(rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 1.2), rng.uniform(-0.5, 0.5))
+                         : Vec3(0.8, 0, 0) + X.linear() * Vec3(rng.uniform(-0.15, 0.15), rng.uniform(-0.15, 0.15),
+                                                               rng.uniform(-0.3, 0.3));
     for (int k = 0; k < static_cast<int>(geometry.pieces().size()); ++k) {
       const ObstaclePiece& piece = geometry.pieces()[k];
       Vec3 closest;
@@ -123,7 +126,7 @@ TEST(PieceSignedDistance, MatchesTheExactSurfaceDistanceAndTheInsideTest) {
       EXPECT_NEAR((closest - p).norm(), std::abs(d), 1e-9);
     }
   }
-  EXPECT_GT(inside, 50);
+  EXPECT_GT(inside, 700);
 }
 
 }  // namespace
