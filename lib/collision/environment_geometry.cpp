@@ -484,14 +484,23 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
       if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
       (pieces_[i].closed_form() ? near_closed_form : near_others).push_back(static_cast<int>(i));
     }
+    // Nearest boxes first, so that the others are mostly culled (the minimum does not depend on the order).
+    std::stable_sort(near_closed_form.begin(), near_closed_form.end(), [&](int a, int b) {
+      return box_distance(pieces_[a].bounds, centre) < box_distance(pieces_[b].bounds, centre);
+    });
     const double cap = settings_.cap_m;
     // The unsigned distance (to the surfaces within cap, +infinity when none) and the sign of node p; the
     // surface lies within `radius` of p, or farther than cap.
     auto distance_at = [&](const Vec3& p, double radius, bool& in) {
       in = false;
       double best_sq = std::numeric_limits<double>::infinity();
+      const double reach_sq = std::min(cap, radius) * std::min(cap, radius);
       for (int b : near_closed_form) {
         const ObstaclePiece& piece = pieces_[b];
+        // A piece whose box lies beyond the nearest surface so far (or beyond cap or the radius) can neither
+        // be nearer nor hold p.
+        const double cull = box_distance(piece.bounds, p);
+        if (cull > 0 && cull * cull > std::min(best_sq, reach_sq)) continue;
         in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
         Vec3 c;
         const double d2 = closed_form_closest(piece, p, c);
