@@ -52,14 +52,26 @@ struct ParameterizedPath {
   }
 
   std::vector<double> at(double t) const {
-    if (points.size() == 1 || t <= 0 || s.back() <= 0) return points.front();  // a path that does not move
-    if (t >= 1) return points.back();
+    std::vector<double> p(points.front().size());
+    at(t, p.data());
+    return p;
+  }
+
+  /// The same into out[0 .. points' size), without allocating (the cell tests' inner loop).
+  void at(double t, double* out) const {
+    const size_t n = points.front().size();
+    if (points.size() == 1 || t <= 0 || s.back() <= 0) {  // a path that does not move
+      std::copy_n(points.front().begin(), n, out);
+      return;
+    }
+    if (t >= 1) {
+      std::copy_n(points.back().begin(), n, out);
+      return;
+    }
     const size_t i = std::min<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin(), points.size() - 1);
     const double span = s[i] - s[i - 1];
     const double u = span > 0 ? (t - s[i - 1]) / span : 0.0;
-    std::vector<double> p(points[i].size());
-    for (size_t a = 0; a < p.size(); ++a) p[a] = points[i - 1][a] + u * (points[i][a] - points[i - 1][a]);
-    return p;
+    for (size_t a = 0; a < n; ++a) out[a] = points[i - 1][a] + u * (points[i][a] - points[i - 1][a]);
   }
 };
 
@@ -211,7 +223,8 @@ class Planner {
   /// Writes into q the DOFs of groups 0..k at parameter t of group k.
   void playback(int k, double t, Eigen::VectorXd& q) const {
     for (; k >= 0; --k) {
-      const std::vector<double> p = paths_[k].at(t);
+      double p[4];  // a group's Cspace point: at most four axes (scene/problem.h)
+      paths_[k].at(t, p);
       const GroupSpec& g = groups_[k];
       const int off = g.has_parameter ? 1 : 0;
       for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
@@ -408,8 +421,8 @@ class Planner {
       std::vector<char> later(figure_.dof_count(), 0);
       for (size_t j = k + 1; j < groups_.size(); ++j)
         for (int d : groups_[j].dofs) later[d] = 1;
-      auto configuration = [&](const std::vector<double>& p) {
-        Eigen::VectorXd q = start;
+      auto configure = [&](const std::vector<double>& p, Eigen::VectorXd& q) {
+        q = start;
         const int off = g.has_parameter ? 1 : 0;
         if (lookahead) {  // later joints on the straight line from start to goal, at the preceding parameter
           // (the first group has none: there, its own progress from its start towards its goal); or, as
@@ -420,6 +433,10 @@ class Planner {
         }
         if (g.has_parameter) playback(k - 1, p[0], q);
         for (size_t i = 0; i < g.dofs.size(); ++i) q[g.dofs[i]] = p[off + i];
+      };
+      auto configuration = [&](const std::vector<double>& p) {
+        Eigen::VectorXd q;
+        configure(p, q);
         return q;
       };
       // With a parameter and lookahead, the links the group's joints do not move (other branches' later
@@ -454,8 +471,10 @@ class Planner {
             q = &split.per_cell;
           }
         }
-        FigureState state;
-        forward_kinematics(figure_, configuration(p), state);
+        thread_local Eigen::VectorXd config;  // reused: no allocation per cell
+        thread_local FigureState state;
+        configure(p, config);
+        forward_kinematics(figure_, config, state);
         return checker.in_collision(state, *q);
       };
       // An interior slice forbidden whole cuts the grid in two (every step moves t by at most one slice):
