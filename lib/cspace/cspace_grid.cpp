@@ -55,6 +55,17 @@ std::vector<double> CspaceGrid::centre(int64_t cell) const {
   return p;
 }
 
+int64_t CspaceGrid::represented_cell(const std::vector<double>& point) const {
+  if (static_cast<int>(point.size()) != dims()) return -1;
+  const int64_t cell = cell_of(point);
+  for (const auto& [c, p] : pins_)
+    if (c == cell) return p == point ? cell : -1;
+  const std::array<int, 4> k = coords4(cell);
+  for (int a = 0; a < dims(); ++a)  // as centre()
+    if (point[a] != axes_[a].lo + (k[a] + 0.5) * (axes_[a].hi - axes_[a].lo) / axes_[a].cells) return -1;
+  return cell;
+}
+
 int64_t CspaceGrid::cell_of(const std::vector<double>& point) const {
   std::vector<int> c(dims());
   for (int a = 0; a < dims(); ++a) {

@@ -51,6 +51,9 @@ class CspaceGrid {
   void pin(const std::vector<double>& point);
   /// The cell holding a Cspace point (clamped into the grid).
   int64_t cell_of(const std::vector<double>& point) const;
+  /// The cell whose representing point (centre() of it) is exactly `point`, or -1: what a cell test was
+  /// asked about, when it was asked about a cell. No allocation.
+  int64_t represented_cell(const std::vector<double>& point) const;
 
   /// Classifies every cell (the paper's full slices) on `threads` threads (0: all cores); the same map at any
   /// thread count. With `block_free`, blocks of cells are first offered to it whole (halved until it says

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <limits>
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 namespace anthroplan {
@@ -340,6 +341,19 @@ class Planner {
     return world_.make_query(links, pairs);
   }
 
+  /// The links and link pairs of query a that b does not check.
+  CollisionQuery minus(const CollisionQuery& a, const CollisionQuery& b) const {
+    const std::set<int> b_links(b.environment_links().begin(), b.environment_links().end());
+    const std::set<std::pair<int, int>> b_pairs(b.self_pairs().begin(), b.self_pairs().end());
+    std::vector<int> links;
+    std::vector<std::pair<int, int>> pairs;
+    for (int l : a.environment_links())
+      if (!b_links.count(l)) links.push_back(l);
+    for (const auto& pr : a.self_pairs())
+      if (!b_pairs.count(pr)) pairs.push_back(pr);
+    return world_.make_query(std::move(links), std::move(pairs));
+  }
+
   /// Group k's query split in two: the links and link pairs that none of group k's own joints moves, whose
   /// poses in its grid depend on the parameter t alone (earlier groups played back, later ones with their
   /// lookahead progress), and the rest. The first part has one verdict per slice of t; the second is what a
@@ -378,6 +392,10 @@ class Planner {
     const int kVariants = settings_.lookahead ? 2 * kPerMode : kPerMode;
     // Each group's last path found, for the variant that keeps away from it.
     std::vector<std::vector<std::vector<double>>> last_path(n);
+    // Per group, each cell's verdict for the group's own query (query_for(k, false): 0 unknown, 1 free, 2
+    // forbidden), shared by its lookahead guesses and its variants: it holds while the earlier groups'
+    // paths stay, so it is cleared whenever the group is reached from the one before.
+    std::vector<std::vector<uint8_t>> own_verdicts(n);
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -439,16 +457,23 @@ class Planner {
         configure(p, q);
         return q;
       };
-      // With a parameter and lookahead, the links the group's joints do not move (other branches' later
-      // links) are checked once per slice of t: a slice where they collide is forbidden whole, and a cell
-      // at a slice's t checks only the rest. The verdicts are those of the whole query (each is an "any
-      // pair collides"), so the map is the same. Points off the slices' t (the pinned start and goal, the
-      // straight line's samples) check the whole query.
+      // A cell's verdict, taken apart (each part is an "any pair collides", so the whole is their "or" and
+      // the map is the same): the group's own query, remembered per cell across the group's guesses and
+      // variants; with lookahead, the rest. Of the rest, with a parameter, the links the group's joints do
+      // not move (other branches' later links) are checked once per slice of t: a slice where they collide
+      // is forbidden whole, and a cell at a slice's t checks only what is left. Points that represent no
+      // cell (the straight line's samples) check the whole query.
+      const bool by_parts = &checker == &world_ && !linkage;
+      const CollisionQuery own = lookahead && by_parts ? query_for(k, false) : CollisionQuery{};
+      const CollisionQuery& own_query = lookahead ? own : query;
+      const CollisionQuery rest = lookahead && by_parts ? minus(query, own) : CollisionQuery{};
+      std::vector<uint8_t>& own_verdict = own_verdicts[k];
+      if (by_parts && own_verdict.empty()) own_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       std::vector<double> slice_t;
       std::vector<char> slice_blocked;
       SplitQuery split;
-      if (lookahead && g.has_parameter && &checker == &world_) {
-        split = split_query(k, query);
+      if (lookahead && by_parts && g.has_parameter) {
+        split = split_query(k, rest);
         if (split.per_slice_any) {
           const GridAxis& a = grid.axes()[0];
           for (int i = 0; i < a.cells; ++i) {
@@ -462,20 +487,29 @@ class Planner {
         }
       }
       auto forbidden = [&](const std::vector<double>& p) {
-        const CollisionQuery* q = &query;
+        thread_local Eigen::VectorXd config;  // reused: no allocation per cell
+        thread_local FigureState state;
+        const int64_t cell = by_parts ? grid.represented_cell(p) : -1;
+        if (cell < 0) {
+          configure(p, config);
+          forward_kinematics(figure_, config, state);
+          return checker.in_collision(state, query);
+        }
+        const CollisionQuery* rest_query = lookahead ? &rest : nullptr;
         if (!slice_t.empty()) {
           const GridAxis& a = grid.axes()[0];
           const int i = std::clamp(static_cast<int>(std::floor((p[0] - a.lo) / (a.hi - a.lo) * a.cells)), 0, a.cells - 1);
           if (p[0] == slice_t[i]) {
             if (slice_blocked[i]) return true;
-            q = &split.per_cell;
+            rest_query = &split.per_cell;
           }
         }
-        thread_local Eigen::VectorXd config;  // reused: no allocation per cell
-        thread_local FigureState state;
         configure(p, config);
         forward_kinematics(figure_, config, state);
-        return checker.in_collision(state, *q);
+        uint8_t& verdict = own_verdict[static_cast<size_t>(cell)];  // each cell is tested by one thread
+        if (verdict == 0) verdict = checker.in_collision(state, own_query) ? 2 : 1;
+        if (verdict == 2) return true;
+        return rest_query != nullptr && checker.in_collision(state, *rest_query);
       };
       // An interior slice forbidden whole cuts the grid in two (every step moves t by at most one slice):
       // the guess fails without a search.
@@ -594,7 +628,10 @@ class Planner {
           settings_.progress(line.str());
         }
         ++k;
-        if (k < n) variant[k] = pose_mode[k] = 0;
+        if (k < n) {
+          variant[k] = pose_mode[k] = 0;
+          own_verdicts[k].clear();
+        }
         continue;
       }
       // A group that finds no path with lookahead tries once without it (the paper's group, not a re-plan of

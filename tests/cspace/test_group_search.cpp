@@ -28,6 +28,23 @@ void expect_path_free(const CspaceGrid& grid, const GroupSearchResult& r, const 
     }
 }
 
+TEST(CspaceGrid, RepresentedCellIsTheCellWhosePointWasGiven) {
+  CspaceGrid grid({{-0.1, 1.1, 7}, {-1.0, 2.0, 5}, {0.0, 3.0, 4}});
+  const std::vector<double> start{0.0, 0.3, 1.9};
+  grid.pin(start);
+  const int64_t pinned = grid.cell_of(start);
+  for (int64_t c = 0; c < grid.cell_count(); ++c) EXPECT_EQ(grid.represented_cell(grid.centre(c)), c);
+  EXPECT_EQ(grid.represented_cell(start), pinned);
+  // The centre of the pinned cell (represented by the pinned point now), a point between centres, a point
+  // of the wrong size: no cell.
+  const CspaceGrid unpinned(grid.axes());
+  EXPECT_EQ(grid.represented_cell(unpinned.centre(pinned)), -1);
+  std::vector<double> off = grid.centre(3);
+  off[2] += 1e-9;
+  EXPECT_EQ(grid.represented_cell(off), -1);
+  EXPECT_EQ(grid.represented_cell({0.5, 0.5}), -1);
+}
+
 TEST(GroupSearch, RegionSearchFindsThePathThroughTheGap) {
   const CellTest test = wall_with_gap(0.6, 0.8);
   CspaceGrid grid = grid2(40);
