@@ -1,11 +1,11 @@
 # Ablation (search, paper profile): Cspace evaluation and search: region-graph A* (eager, the default), cell A* eager, cell A* lazy.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
-# problems of both sets, one seed, 30 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
+# problems of both sets, one seed, 10 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
 # eight cgroups ablations. One seed: the planner's own path does not depend on it (the seed
 # seeds only the local repair and the smoothing's shortcut sampler), so the statistics are over problems.
 format: anthroplan-sweep/1
 name: search-paper
-time_limit_s: 30
+time_limit_s: 10
 memory_limit_mb: 6000
 problems:
   - data/problems/human_simple.yaml
