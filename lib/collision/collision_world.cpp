@@ -154,12 +154,10 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
 
 namespace {
 
-/// A distance field of polyhedra given in one body frame: 1 cm nodes, 10 cm margin and cap.
-std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, const std::vector<const TriangleMesh*>& polyhedra) {
+/// A distance field of shapes placed in one body frame: 1 cm nodes, 10 cm margin and cap.
+std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, std::vector<PlacedShape> shapes) {
   Environment own;
-  own.obstacles.push_back({name, {}});
-  for (const TriangleMesh* m : polyhedra)
-    own.obstacles[0].shapes.push_back({Shape::from_mesh(std::make_shared<const TriangleMesh>(*m), name), Pose::Identity()});
+  own.obstacles.push_back({name, std::move(shapes)});
   DistanceFieldSettings settings;
   settings.resolution_m = 0.01;
   settings.margin_m = 0.1;
@@ -170,13 +168,27 @@ std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, const st
 
 }  // namespace
 
+/// The very polyhedra the exact test uses (hulls included), in the body frame: boxes and cylinders as
+/// themselves (the field computes their distances in closed form and builds the same polyhedra), other shapes
+/// as their polyhedra.
+void CollisionWorld::append_body_frame_shapes(int link, std::vector<PlacedShape>& out) const {
+  const Link& l = figure_.links()[link];
+  for (size_t i = 0; i < l.collision.size(); ++i) {
+    const PlacedShape& ps = l.collision[i];
+    if (ps.shape.type == ShapeType::box || ps.shape.type == ShapeType::cylinder)
+      out.push_back({ps.shape, l.X_BL * ps.X_FS});
+    else
+      out.push_back({Shape::from_mesh(std::make_shared<const TriangleMesh>(links_[link].polyhedra_B[i]), l.name),
+                     Pose::Identity()});
+  }
+}
+
 const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
   LinkField& f = link_fields_[link];
-  // The very polyhedra the exact test uses (hulls included), already in the body frame.
   std::call_once(f.once, [&] {
-    std::vector<const TriangleMesh*> polys;
-    for (const TriangleMesh& m : links_[link].polyhedra_B) polys.push_back(&m);
-    f.geometry = own_field(figure_.links()[link].name, polys);
+    std::vector<PlacedShape> shapes;
+    append_body_frame_shapes(link, shapes);
+    f.geometry = own_field(figure_.links()[link].name, std::move(shapes));
   });
   return *f.geometry;
 }
@@ -184,10 +196,9 @@ const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
 const EnvironmentGeometry& CollisionWorld::body_field(int body) const {
   LinkField& f = body_fields_[body];
   std::call_once(f.once, [&] {
-    std::vector<const TriangleMesh*> polys;
-    for (int l : figure_.bodies()[body].links)
-      for (const TriangleMesh& m : links_[l].polyhedra_B) polys.push_back(&m);
-    f.geometry = own_field("body " + std::to_string(body), polys);
+    std::vector<PlacedShape> shapes;
+    for (int l : figure_.bodies()[body].links) append_body_frame_shapes(l, shapes);
+    f.geometry = own_field("body " + std::to_string(body), std::move(shapes));
   });
   return *f.geometry;
 }

@@ -157,6 +157,8 @@ class CollisionWorld {
  private:
   struct LinkGeometry;
   struct LinkField;
+  /// A link's collision shapes in its body frame, as its own fields take them.
+  void append_body_frame_shapes(int link, std::vector<PlacedShape>& out) const;
   /// The signed distance field of a link's own polyhedra, in its body frame (built on first use).
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.
