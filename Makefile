@@ -42,11 +42,13 @@ experiments: build
 
 # The paper (paper/main.tex): TeX Live from Debian where missing (scripts/debian-packages-paper.txt); the ablation
 # sweeps experiments/ablations/$(PROFILE)/*.yaml (quick by default, a few minutes; PROFILE=paper for the paper's,
-# hours), resumable, records in out/ablations/$(PROFILE)/NAME/; every table and figure regenerated from the records
-# into paper/generated/; then latexmk: out/paper/main.pdf.
+# 1.5 hours), resumable, records in out/ablations/$(PROFILE)/NAME/, first restored from the records kept in
+# results/ablations/$(PROFILE)/ where there are (the paper profile's: then no run is redone); every table and
+# figure regenerated from the records into paper/generated/; then latexmk: out/paper/main.pdf.
 .PHONY: paper
 paper: build
 	@bash scripts/setup.sh scripts/debian-packages-paper.txt
+	/usr/bin/python3 experiments/archive_records.py restore $(PROFILE) --if-missing
 	/usr/bin/python3 experiments/run_ablations.py $(PROFILE) --anthroplan $(BUILD)/anthroplan --jobs $(JOBS)
 	/usr/bin/python3 analysis/paper_artifacts.py $(PROFILE) --anthroplan $(BUILD)/anthroplan
 	cd paper && latexmk -pdf -interaction=nonstopmode -halt-on-error -outdir=../out/paper main.tex
