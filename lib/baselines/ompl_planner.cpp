@@ -223,9 +223,10 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
     r.failure_reason = "OMPL " + settings.planner + ": " + status.asString();
     r.trajectory.clear();
   }
+  // The time to a certified path; measuring it (metrics/path_metrics.h) is not part of planning.
+  r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (r.status == "solved") r.metrics = measure_path(world, r.trajectory);
   r.collision_checks = world.checks();
-  r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
 

@@ -128,9 +128,10 @@ class Planner {
       for (const auto& f : assumed_failures_) groups += (groups.empty() ? "" : "; ") + f;
       r.failure_reason = groups + "; local repair of the straight-line motion failed: " + r.failure_reason;
     }
+    // The time to a certified path; measuring it (metrics/path_metrics.h) is not part of planning.
+    r.time_total_s = seconds_since(t0);
     if (r.status == "solved") r.metrics = measure_path(world_, r.trajectory);
     r.collision_checks = world_.checks();
-    r.time_total_s = seconds_since(t0);
     return r;
   }
 

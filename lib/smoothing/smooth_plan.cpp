@@ -18,7 +18,11 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   r.smoothing_stop = s.nlopt_result;
   const auto tc = std::chrono::steady_clock::now();
   const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
-  r.time_certify_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+  const double certify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+  r.time_certify_s += certify_s;
+  // The whole time counts the smoothing and its certificate, whether the smoothed path is kept or not; measuring
+  // the path it returns is not part of it.
+  r.time_total_s += s.time_s + certify_s;
   if (!c.certified) {  // keep the planner's certified trajectory
     r.smoothing += " (rejected: " + c.contact + ")";
     return;
@@ -28,7 +32,6 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   r.certified_continuous = c.continuous;
   r.certified_max_step = c.max_discrete_step;
   r.metrics = measure_path(world, r.trajectory);
-  r.time_total_s += s.time_s;
 }
 
 void smooth_plan(const CollisionWorld& world, double certify_step, const SmoothingSettings& settings, PlanResult& r) {
