@@ -56,6 +56,46 @@ SegmentCertificate PathCertifier::segment(const Eigen::VectorXd& a, const Eigen:
   return out;
 }
 
+bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  const Eigen::VectorXd delta = b - a;
+  const Eigen::VectorXd abs_delta = delta.cwiseAbs();
+  const double full_step = abs_delta.maxCoeff();
+  // segment()'s leaf pieces, halved from [0, 1] until no longer than discrete_step; the grid of their ends and
+  // midpoints (dyadic, so exact) holds every point it checks.
+  double leaf = 1.0;
+  while (full_step * leaf > discrete_step_) leaf *= 0.5;
+  const double fine = 0.5 * leaf;
+  // A piece of more grid points than this is first offered to the motion bound (one bound costs about as
+  // much as this many checks); shorter ones are checked at every grid point.
+  constexpr double kGridPointsPerBound = 16;
+  FigureState state;
+  LinkMargins margins;
+  auto collides = [&](double u) {
+    forward_kinematics(world_.figure(), a + u * delta, state);
+    return world_.in_collision(state, query_);
+  };
+  std::vector<std::pair<double, double>> stack{{0.0, 1.0}};
+  while (!stack.empty()) {
+    const auto [u0, u1] = stack.back();
+    stack.pop_back();
+    if ((u1 - u0) / fine > kGridPointsPerBound) {
+      const double mid = 0.5 * (u0 + u1);
+      bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
+      forward_kinematics(world_.figure(), a + mid * delta, state);
+      if (world_.clear_by(state, query_, margins)) continue;
+      if (world_.in_collision(state, query_)) return false;
+      stack.emplace_back(mid, u1);
+      stack.emplace_back(u0, mid);
+      continue;
+    }
+    // Pieces come in order along the segment, and the one before ended free: u0 is known free but at 0.
+    const int n = static_cast<int>(std::lround((u1 - u0) / fine));
+    for (int k = u0 > 0 ? 1 : 0; k <= n; ++k)
+      if (collides(u0 + k * fine)) return false;
+  }
+  return true;
+}
+
 TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points) {
   TrajectoryCertificate out;
   out.certified = !points.empty();

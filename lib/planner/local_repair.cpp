@@ -44,7 +44,7 @@ int extend(const PathCertifier& c, Tree& tree, const Eigen::VectorXd& q, double 
   int last = -1;
   while (true) {
     const Eigen::VectorXd next = steer(tree.nodes[from], q, step);
-    if (!c.segment(tree.nodes[from], next).free) return last;
+    if (!c.segment_free(tree.nodes[from], next)) return last;
     tree.nodes.push_back(next);
     tree.parent.push_back(from);
     last = from = static_cast<int>(tree.nodes.size()) - 1;
@@ -59,7 +59,7 @@ int extend(const PathCertifier& c, Tree& tree, const Eigen::VectorXd& q, double 
 std::vector<Eigen::VectorXd> rrt_connect(const PathCertifier& c, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
                                          const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
                                          const std::vector<char>& active, const RepairSettings& s, Rng& rng) {
-  if (c.segment(a, b).free) return {a, b};
+  if (c.segment_free(a, b)) return {a, b};
   Tree ta{{a}, {-1}}, tb{{b}, {-1}};
   Tree* grow = &ta;
   Tree* other = &tb;

@@ -724,7 +724,7 @@ class Planner {
     if (!c.certified)
       certification_failure_ = "segment " + std::to_string(c.failed_segment) + " of " +
                                std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
-    r.time_certify_s = seconds_since(tc);
+    r.time_certify_s += seconds_since(tc);  // over the re-planning attempts (run() carries the earlier ones)
   }
 
   const Problem& problem_;

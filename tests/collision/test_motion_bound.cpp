@@ -160,6 +160,33 @@ TEST(PathCertifier, CertifiedSegmentsAreFreeAtFineStepsAndCollisionsAreExact) {
   EXPECT_GT(continuous, 0);
 }
 
+/// segment_free gives segment()'s verdict on random segments from free configurations, short and long.
+void expect_segment_free_agrees(const Problem& p, uint64_t seed, int trials) {
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  Rng rng(seed);
+  FigureState state;
+  int free_segments = 0, colliding = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    Eigen::VectorXd a;
+    do {
+      a = p.start + 0.4 * (p.figure->random_configuration(rng) - p.start);
+      forward_kinematics(*p.figure, a, state);
+    } while (world.in_collision(state, world.full_query()));
+    const Eigen::VectorXd b = a + rng.uniform(0.01, 0.6) * (p.figure->random_configuration(rng) - a);
+    const bool free = certifier.segment(a, b).free;
+    ASSERT_EQ(certifier.segment_free(a, b), free) << "trial " << trial;
+    free ? ++free_segments : ++colliding;
+  }
+  EXPECT_GT(free_segments, trials / 10);
+  EXPECT_GT(colliding, trials / 10);
+}
+
+TEST(PathCertifier, SegmentFreeGivesTheCertificatesVerdict) {
+  expect_segment_free_agrees(test::baxter_problem(test::kMbmEasy, 3), 21, 250);
+  expect_segment_free_agrees(load_problem(test::kData + "/problems/human_clutter.yaml"), 22, 150);
+}
+
 TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
   const Problem p = test::baxter_problem(test::kMbmEasy, 1);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
