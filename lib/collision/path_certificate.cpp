@@ -65,9 +65,11 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   double leaf = 1.0;
   while (full_step * leaf > discrete_step_) leaf *= 0.5;
   const double fine = 0.5 * leaf;
-  // A piece of more grid points than this is first offered to the motion bound (one bound costs about as
-  // much as this many checks); shorter ones are checked at every grid point.
-  constexpr double kGridPointsPerBound = 16;
+  // A piece of more grid points than this is first offered to the motion bound's cheaper tiers (sphere
+  // covers, face planes: no clearance refinement, which costs more than the checks it saves); shorter pieces
+  // are checked at every grid point. (Measured on the shipped problems' shortcuts and repairs.)
+  constexpr double kGridPointsPerBound = 4;
+  constexpr bool kRefine = false;
   FigureState state;
   LinkMargins margins;
   auto collides = [&](double u) {
@@ -82,7 +84,7 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
       const double mid = 0.5 * (u0 + u1);
       bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
       forward_kinematics(world_.figure(), a + mid * delta, state);
-      if (world_.clear_by(state, query_, margins)) continue;
+      if (world_.clear_by(state, query_, margins, kRefine)) continue;
       if (world_.in_collision(state, query_)) return false;
       stack.emplace_back(mid, u1);
       stack.emplace_back(u0, mid);
@@ -186,7 +188,7 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
     int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (!certifier.segment(path[i], path[j]).free) continue;
+    if (!certifier.segment_free(path[i], path[j])) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);
       const std::vector<Eigen::VectorXd> along = resample_path({path[i], path[j]}, kShortcutClearanceStep, true);
@@ -230,7 +232,7 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
     }
     if (new_length >= old_length - 1e-9) continue;
     bool free = true;
-    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment(trial[k - 1], trial[k]).free;
+    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment_free(trial[k - 1], trial[k]);
     if (!free) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);

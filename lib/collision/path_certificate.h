@@ -32,11 +32,10 @@ class PathCertifier {
   /// Certifies the straight segment from a to b (ends included).
   SegmentCertificate segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
-  /// segment(a, b).free, found faster for short segments where only the verdict is wanted (the local
-  /// repair's tree edges; for long segments in open space segment() is the quicker): every point
-  /// segment() may check lies on the grid of its leaf pieces' ends and midpoints, and it reports a collision
-  /// exactly when one of those points collides (a proven piece holds none), so checking that grid gives the
-  /// same verdict. Long pieces are still offered to the motion bound first.
+  /// segment(a, b).free, found faster where only the verdict is wanted (shortcuts, the local repair's tree
+  /// edges): every point segment() may check lies on the grid of its leaf pieces' ends and midpoints, and it
+  /// reports a collision exactly when one of those points collides (a proven piece holds none), so checking
+  /// that grid gives the same verdict. Long pieces are first offered to the motion bound's cheaper tiers.
   bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
   const CollisionWorld& world() const { return world_; }

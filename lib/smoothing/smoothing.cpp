@@ -173,7 +173,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       if (segment_ok[k]) continue;
       const Eigen::VectorXd& a = reverted[k] ? wp.P[k] : w[k];
       const Eigen::VectorXd& b = reverted[k + 1] ? wp.P[k + 1] : w[k + 1];
-      if ((reverted[k] && reverted[k + 1]) || certifier.segment(a, b).free) {
+      if ((reverted[k] && reverted[k + 1]) || certifier.segment_free(a, b)) {
         segment_ok[k] = 1;
         continue;
       }
