@@ -209,14 +209,15 @@ def fraction_cell(k, n):
 
 
 def latex_escape(text, breaks=False):
-    """Text for LaTeX: special characters escaped; with `breaks`, a line may break after each "/" (paths)."""
+    """Text for LaTeX: special characters escaped; with `breaks`, a line may break after each "/" and "_"
+    (paths, problem names)."""
     out = str(text)
     for a, b in (("\\", "\\textbackslash{}"), ("&", "\\&"), ("%", "\\%"), ("_", "\\_"), ("#", "\\#"),
                  ("$", "\\$"), ("{", "\\{"), ("}", "\\}"), ("~", "\\textasciitilde{}"), ("^", "\\textasciicircum{}")):
         out = out.replace(a, b)
     out = out.replace("<=", "$\\le$").replace(">=", "$\\ge$").replace("×", "$\\times$")
     if breaks:
-        out = out.replace("/", "/\\allowbreak{}")
+        out = out.replace("/", "/\\allowbreak{}").replace("\\_", "\\_\\allowbreak{}")
     return out
 
 

@@ -237,7 +237,7 @@ def main(argv=None):
         print(f"paper_numbers: {e}", file=sys.stderr)
         return 2
     tex = ["% Generated from result records by analysis/paper_numbers.py; do not edit: regenerate."]
-    tex += [f"\\newcommand{{\\{k}}}{{{ac.latex_escape(v, breaks=k.endswith('Provenance'))}}}" for k, v in sorted(values.items())]
+    tex += [f"\\newcommand{{\\{k}}}{{{ac.latex_escape(v, breaks=k.endswith(('Provenance', 'List')))}}}" for k, v in sorted(values.items())]
     md = [f"- `\\{k}`: {v}" for k, v in sorted(values.items())]
     outputs = [(a.tex, "\n".join(tex) + "\n")] if a.tex or not a.md else []
     if a.md:
