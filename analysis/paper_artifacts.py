@@ -6,7 +6,8 @@ Usage: paper_artifacts.py PROFILE [-o paper/generated] [--records-root out/ablat
 
 Writes, for each table, NAME.tex (booktabs, \\input by paper/) and NAME.md; for each figure NAME.pdf (and
 .png); numbers.tex (paper_numbers.py: the macros the text cites); the filmstrips of the paper's two scenes
-(anthroplan render, from the baselines sweep's recorded runs); profile.tex (\\def\\GeneratedProfile{PROFILE}).
+(anthroplan render, from the baselines sweep's recorded runs); the Cspace slices of CSPACE_FIGURES (planned
+afresh with --dump-cspace: pictures, no numbers); profile.tex (\\def\\GeneratedProfile{PROFILE}).
 An ablation without records is skipped with a warning, and its table says so in the paper (a placeholder).
 
 With --check, writes nothing and compares every table (.tex and .md) and numbers.tex in the folder with what
@@ -14,8 +15,10 @@ the records give now: exit 1 when any differs or is missing (figures are not com
 """
 import argparse
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -43,6 +46,9 @@ FIGURES = [  # (script, ablations, output stem, extra arguments)
     ("success_plot.py", ["baselines"], "fig_baselines_success", ["--title", "anthroplan and OMPL: solved within budget"]),
 ]
 FILMSTRIPS = [("two_apertures", "film_two_apertures"), ("bomb_robot_clutter", "film_bomb_robot_clutter")]
+# Cspace slices (analysis/cspace_pictures.py) of one group of a shipped problem, planned afresh with the
+# defaults and --dump-cspace (a picture, no numbers): (problem, group, output stem).
+CSPACE_FIGURES = [("bomb_robot_clutter", 1, "fig_cspace_bomb_robot_clutter")]
 
 
 def placeholder(stem, ablation, profile):
@@ -115,6 +121,24 @@ def main(argv=None):
         if code == 1:  # no solved run of that problem: the paper leaves the picture out
             continue
         status = status or code
+    for problem, group, stem in CSPACE_FIGURES:
+        target = os.path.join(out, stem + ".png")
+        if os.path.exists(target):
+            os.remove(target)
+        with tempfile.TemporaryDirectory() as tmp:
+            plan = subprocess.run([a.anthroplan, "plan", os.path.join(ROOT, "data", "problems", problem + ".yaml"),
+                                   "-o", os.path.join(tmp, "result.json"), "--dump-cspace", os.path.join(tmp, "dump"),
+                                   "--smooth", "none", "--threads", "1", "--quiet"], cwd=ROOT).returncode
+            if plan != 0:
+                print(f"paper_artifacts: anthroplan plan {problem} exited {plan}: {stem} skipped", file=sys.stderr)
+                status = status or plan
+                continue
+            code = run([os.path.join(HERE, "cspace_pictures.py"), os.path.join(tmp, "dump"), "-o",
+                        os.path.join(tmp, "pictures"), "--group", str(group), "--slices", "4"])
+            if code != 0:
+                status = status or code
+                continue
+            shutil.copyfile(os.path.join(tmp, "pictures", f"group_{group:02d}.png"), target)
     return status
 
 
