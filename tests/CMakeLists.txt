@@ -52,6 +52,9 @@ add_test(NAME Experiments.WorkflowPlansShardsAndRunsUnderBothProfiles
 # The problem generator: deterministic, checked, and the shipped sets in data/generated/ up to date.
 add_test(NAME Experiments.GeneratedProblemsAreDeterministicCheckedAndShipped
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_generate_problems.py $<TARGET_FILE:anthroplan>)
+# The paper profile's records as kept in results/ablations/ (experiments/archive_records.py): archive and restore.
+add_test(NAME Experiments.ArchivedRecordsRestore
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_archive_records.py)
 # The paper's tables reproduce from their records (numpy as the independent computation; python3-matplotlib
 # brings it): medians and IQRs of synthetic records, and --check failing on a table that no longer matches.
 add_test(NAME Experiments.PaperTablesMatchTheirRecords
