@@ -484,7 +484,7 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
       if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
       (pieces_[i].closed_form() ? near_closed_form : near_others).push_back(static_cast<int>(i));
     }
-    // Nearest boxes first, so that the others are mostly culled (the minimum does not depend on the order).
+    // Nearest pieces first, so that the others are mostly culled (the minimum does not depend on the order).
     std::stable_sort(near_closed_form.begin(), near_closed_form.end(), [&](int a, int b) {
       return box_distance(pieces_[a].bounds, centre) < box_distance(pieces_[b].bounds, centre);
     });
