@@ -133,17 +133,25 @@ struct EnvironmentGeometry::Embree {
   }
 };
 
-/// The distance field, computed lazily in bricks of 8 x 8 x 8 nodes (each once, on first use, by whichever
-/// thread needs it; a node's value does not depend on which thread computes it).
+/// The distance field, computed lazily: in bricks of 8 x 8 x 8 nodes, each set up once on first use (which
+/// pieces can matter to its nodes, or its one value when it is saturated), and within a brick node by node,
+/// each on first use (NaN until then), by whichever thread needs it: a node's value does not depend on which
+/// thread computes it, nor when.
 struct EnvironmentGeometry::Field {
   static constexpr int kBrick = 8;
+  static constexpr int kNodes = kBrick * kBrick * kBrick;
+  /// The pieces that can matter to a brick's nodes: closed-form ones nearest first, and the others.
+  struct BrickPieces {
+    std::vector<int> closed_form, others;
+  };
   Vec3 origin;
   double h = 0, inv_h = 0;
   int n[3] = {0, 0, 0};
   int nb[3] = {0, 0, 0};
   std::unique_ptr<std::once_flag[]> once;
   std::unique_ptr<std::unique_ptr<float[]>[]> storage;
-  std::unique_ptr<std::atomic<const float*>[]> bricks;  // published once computed (release/acquire)
+  std::unique_ptr<std::unique_ptr<BrickPieces>[]> pieces;  // per brick not saturated
+  std::unique_ptr<std::atomic<float*>[]> bricks;  // published once set up (release/acquire)
   std::unique_ptr<float[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
   bool empty() const { return n[0] == 0; }
 };
@@ -434,9 +442,10 @@ void EnvironmentGeometry::build_field() const {
       }
       f->once = std::make_unique<std::once_flag[]>(bricks);
       f->storage = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
-      f->bricks = std::make_unique<std::atomic<const float*>[]>(bricks);
+      f->pieces = std::make_unique<std::unique_ptr<Field::BrickPieces>[]>(bricks);
+      f->bricks = std::make_unique<std::atomic<float*>[]>(bricks);
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
-      constexpr int kNodes = Field::kBrick * Field::kBrick * Field::kBrick;
+      constexpr int kNodes = Field::kNodes;
       f->saturated_free = std::make_unique<float[]>(kNodes);
       f->saturated_inside = std::make_unique<float[]>(kNodes);
       std::fill(f->saturated_free.get(), f->saturated_free.get() + kNodes, static_cast<float>(settings_.cap_m - kFieldSlack_m));
@@ -448,16 +457,19 @@ void EnvironmentGeometry::build_field() const {
   });
 }
 
-[[gnu::always_inline]] inline const float* EnvironmentGeometry::field_value(int x, int y, int z) const {
+[[gnu::always_inline]] inline float EnvironmentGeometry::field_value(int x, int y, int z) const {
   const Field& f = *field_;
   constexpr int B = Field::kBrick;
   const size_t b = (static_cast<size_t>(z / B) * f.nb[1] + y / B) * f.nb[0] + x / B;
   const size_t offset = ((z % B) * B + (y % B)) * B + (x % B);
-  if (const float* ready = f.bricks[b].load(std::memory_order_acquire)) return ready + offset;
-  return compute_brick(b, x, y, z) + offset;
+  float* values = f.bricks[b].load(std::memory_order_acquire);
+  if (!values) values = set_up_brick(b, x, y, z);
+  const float v = std::atomic_ref<float>(values[offset]).load(std::memory_order_relaxed);
+  if (v == v) return v;  // not NaN: computed
+  return compute_node(b, x, y, z, values[offset]);
 }
 
-const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) const {
+float* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
   const Field& f = *field_;
   constexpr int B = Field::kBrick;
   std::call_once(f.once[b], [&] {
@@ -473,68 +485,58 @@ const float* EnvironmentGeometry::compute_brick(size_t b, int x, int y, int z) c
       return;
     }
     // Only pieces within cap of some node matter (a farther piece neither comes nearer than cap nor holds a
-    // node), so each node's value is computed from those alone: the same value signed_distance(p, cap) gives
-    // (a minimum over pieces, clamped to +-cap), without scanning every piece. Boxes and cylinders are
-    // closed-form; other pieces go through Embree, whose search radius is the previous node's distance plus
-    // the step to this node (the unsigned distance to the obstacles' surfaces is 1-Lipschitz), so the
-    // nearest triangle is still found and fewer are visited.
-    auto values = std::make_unique<float[]>(B * B * B);
-    std::vector<int> near_closed_form, near_others;
+    // node), so each node's value is computed from those alone (compute_node).
+    auto pieces = std::make_unique<Field::BrickPieces>();
     for (size_t i = 0; i < pieces_.size(); ++i) {
       if (box_distance(pieces_[i].bounds, centre) > settings_.cap_m + reach) continue;
-      (pieces_[i].closed_form() ? near_closed_form : near_others).push_back(static_cast<int>(i));
+      (pieces_[i].closed_form() ? pieces->closed_form : pieces->others).push_back(static_cast<int>(i));
     }
     // Nearest pieces first, so that the others are mostly culled (the minimum does not depend on the order).
-    std::stable_sort(near_closed_form.begin(), near_closed_form.end(), [&](int a, int b) {
-      return box_distance(pieces_[a].bounds, centre) < box_distance(pieces_[b].bounds, centre);
+    std::stable_sort(pieces->closed_form.begin(), pieces->closed_form.end(), [&](int a, int c) {
+      return box_distance(pieces_[a].bounds, centre) < box_distance(pieces_[c].bounds, centre);
     });
-    const double cap = settings_.cap_m;
-    // The unsigned distance (to the surfaces within cap, +infinity when none) and the sign of node p; the
-    // surface lies within `radius` of p, or farther than cap.
-    auto distance_at = [&](const Vec3& p, double radius, bool& in) {
-      in = false;
-      double best_sq = std::numeric_limits<double>::infinity();
-      const double reach_sq = std::min(cap, radius) * std::min(cap, radius);
-      for (int b : near_closed_form) {
-        const ObstaclePiece& piece = pieces_[b];
-        // A piece whose box lies beyond the nearest surface so far (or beyond cap or the radius) can neither
-        // be nearer nor hold p.
-        const double cull = box_distance(piece.bounds, p);
-        if (cull > 0 && cull * cull > std::min(best_sq, reach_sq)) continue;
-        in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
-        Vec3 c;
-        const double d2 = closed_form_closest(piece, p, c);
-        if (d2 <= cap * cap) best_sq = std::min(best_sq, d2);
-      }
-      if (!near_others.empty()) {
-        for (int o : near_others)
-          in = in || (box_contains(pieces_[o].bounds, p) && piece_contains(pieces_[o], p));
-        QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, best_sq, Vec3::Zero()};
-        point_query(embree_->scene, p, std::min({cap, radius, std::sqrt(best_sq)}), extent_, closest_point_callback,
-                    &s);
-        best_sq = s.best_sq;
-      }
-      return std::sqrt(best_sq);
-    };
-    double last_distance = std::numeric_limits<double>::infinity();
-    Vec3 last_node = centre;
-    for (int k = 0; k < B; ++k)
-      for (int j = 0; j < B; ++j)
-        for (int i = 0; i < B; ++i) {
-          const Vec3 p = f.origin + f.h * Vec3(x0 + i, y0 + j, z0 + k);
-          // 1e-9 m covers the rounding of the two distances.
-          const double radius = last_distance + (p - last_node).norm() + 1e-9;
-          bool in = false;
-          const double d = distance_at(p, radius, in);
-          last_distance = d;
-          last_node = p;
-          const double value = d <= cap ? (in ? -d : d) : (in ? -cap : cap);
-          values[(k * B + j) * B + i] = static_cast<float>(value - kFieldSlack_m);
-        }
+    auto values = std::make_unique<float[]>(Field::kNodes);
+    std::fill(values.get(), values.get() + Field::kNodes, std::numeric_limits<float>::quiet_NaN());
+    f.pieces[b] = std::move(pieces);
     f.storage[b] = std::move(values);
     f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
   });
   return f.bricks[b].load(std::memory_order_acquire);
+}
+
+float EnvironmentGeometry::compute_node(size_t b, int x, int y, int z, float& slot) const {
+  const Field& f = *field_;
+  const Field::BrickPieces& near = *f.pieces[b];
+  const Vec3 p = f.origin + f.h * Vec3(x, y, z);
+  const double cap = settings_.cap_m;
+  // The value signed_distance(p, cap) gives (a minimum over pieces, clamped to +-cap), from the brick's
+  // pieces alone: the unsigned distance to the surfaces within cap (+infinity when none) and the sign.
+  // Boxes and cylinders are closed-form; other pieces go through Embree, searched out to the nearest
+  // closed-form surface or cap.
+  bool in = false;
+  double best_sq = std::numeric_limits<double>::infinity();
+  for (int k : near.closed_form) {
+    const ObstaclePiece& piece = pieces_[k];
+    // A piece whose box lies beyond the nearest surface so far (or beyond cap) can neither be nearer nor
+    // hold p.
+    const double cull = box_distance(piece.bounds, p);
+    if (cull > 0 && cull * cull > std::min(best_sq, cap * cap)) continue;
+    in = in || (box_contains(piece.bounds, p) && piece_contains(piece, p));
+    Vec3 c;
+    const double d2 = closed_form_closest(piece, p, c);
+    if (d2 <= cap * cap) best_sq = std::min(best_sq, d2);
+  }
+  if (!near.others.empty()) {
+    for (int o : near.others) in = in || (box_contains(pieces_[o].bounds, p) && piece_contains(pieces_[o], p));
+    QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, best_sq, Vec3::Zero()};
+    point_query(embree_->scene, p, std::min(cap, std::sqrt(best_sq)), extent_, closest_point_callback, &s);
+    best_sq = s.best_sq;
+  }
+  const double d = std::sqrt(best_sq);
+  const double value = d <= cap ? (in ? -d : d) : (in ? -cap : cap);
+  const float v = static_cast<float>(value - kFieldSlack_m);
+  std::atomic_ref<float>(slot).store(v, std::memory_order_relaxed);
+  return v;
 }
 
 double EnvironmentGeometry::field_resolution() const {
@@ -542,41 +544,42 @@ double EnvironmentGeometry::field_resolution() const {
   return field_->h;
 }
 
-[[gnu::always_inline]] inline const float* EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node) const {
+[[gnu::always_inline]] inline bool EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node, float& value) const {
   if (!field_ready_.load(std::memory_order_acquire)) build_field();
   const Field& f = *field_;
-  if (f.empty()) return nullptr;
+  if (f.empty()) return false;
   const Vec3 u = (p - f.origin) * f.inv_h + Vec3::Constant(0.5);
   // In the grid u >= 0, so truncation rounds to the nearest node.
-  if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < f.n[0] && u.y() < f.n[1] && u.z() < f.n[2])) return nullptr;
+  if (!(u.x() >= 0 && u.y() >= 0 && u.z() >= 0 && u.x() < f.n[0] && u.y() < f.n[1] && u.z() < f.n[2])) return false;
   const int x = static_cast<int>(u.x()), y = static_cast<int>(u.y()), z = static_cast<int>(u.z());
   node = f.origin + f.h * Vec3(x, y, z);
-  return field_value(x, y, z);
+  value = field_value(x, y, z);
+  return true;
 }
 
 double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
   Vec3 node;
-  const float* v = nearest_node(p, node);
-  if (!v) return std::numeric_limits<double>::infinity();
+  float v;
+  if (!nearest_node(p, node, v)) return std::numeric_limits<double>::infinity();
   // Stored values are (clamped value - slack) rounded to float. Clamping raises values below -cap (still an
   // upper bound) and lowers those above +cap (no longer one): saturated nodes bound nothing from above.
-  if (*v >= settings_.cap_m - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
-  return *v + 2 * kFieldSlack_m + (p - node).norm();
+  if (v >= settings_.cap_m - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
+  return v + 2 * kFieldSlack_m + (p - node).norm();
 }
 
 bool EnvironmentGeometry::clear_of(const Vec3& p, double r) const {
   Vec3 node;
-  const float* v = nearest_node(p, node);
-  if (!v) return field_->empty() || box_distance(bounds_, p) > r;
-  const double margin = *v - r;  // clear when value - |p - node| > r
+  float v;
+  if (!nearest_node(p, node, v)) return field_->empty() || box_distance(bounds_, p) > r;
+  const double margin = v - r;  // clear when value - |p - node| > r
   return margin > 0 && margin * margin > (p - node).squaredNorm();
 }
 
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
   Vec3 node;
-  const float* v = nearest_node(p, node);
-  if (!v) return field_->empty() ? 1e300 : box_distance(bounds_, p);
-  return *v - (p - node).norm();
+  float v;
+  if (!nearest_node(p, node, v)) return field_->empty() ? 1e300 : box_distance(bounds_, p);
+  return v - (p - node).norm();
 }
 
 }  // namespace anthroplan

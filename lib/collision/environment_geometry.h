@@ -99,12 +99,14 @@ class EnvironmentGeometry {
   struct Field;
   struct Embree;
   void build_field() const;
-  /// The field value at the node nearest p (and that node), or null beyond the grid. Builds the field.
-  const float* nearest_node(const Vec3& p, Vec3& node) const;
-  /// The value at node (x, y, z), computing its brick on first use. @pre the node is in the grid.
-  const float* field_value(int x, int y, int z) const;
-  /// Computes brick b (holding node (x, y, z)) once, on first use; returns its values.
-  [[gnu::noinline]] const float* compute_brick(size_t b, int x, int y, int z) const;
+  /// The node nearest p and the field's value there; false beyond the grid. Builds the field.
+  bool nearest_node(const Vec3& p, Vec3& node, float& value) const;
+  /// The value at node (x, y, z), computed on first use. @pre the node is in the grid.
+  float field_value(int x, int y, int z) const;
+  /// Sets up brick b (holding node (x, y, z)) once, on first use; returns its values (NaN: not yet computed).
+  [[gnu::noinline]] float* set_up_brick(size_t b, int x, int y, int z) const;
+  /// Computes node (x, y, z) of brick b into `slot` (its place in the brick's values) and returns it.
+  [[gnu::noinline]] float compute_node(size_t b, int x, int y, int z, float& slot) const;
 
   std::vector<ObstaclePiece> pieces_;
   /// Box and cylinder pieces answered in closed form (when there are few); every other piece is in the Embree

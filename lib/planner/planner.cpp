@@ -378,6 +378,32 @@ class Planner {
             world_.make_query(std::move(cell_links), std::move(cell_pairs)), any};
   }
 
+  /// A lookahead query of group k split in two: the links and pairs that no later joint with a motion of its
+  /// own (start != goal) moves, posed alike by every lookahead guess (the straight line, held at the goal,
+  /// held at the start), and the rest. `moved_any`: the second part is not empty.
+  struct AlikeSplit {
+    CollisionQuery alike, moved;
+    bool moved_any = false;
+  };
+  AlikeSplit split_alike(int k, const CollisionQuery& query) const {
+    std::vector<int> guessed;  // later DOFs whose pose differs between the guesses
+    for (size_t j = k + 1; j < groups_.size(); ++j)
+      for (int d : groups_[j].dofs)
+        if (problem_.start[d] != problem_.goal[d]) guessed.push_back(d);
+    auto moved = [&](int l) {
+      for (int d : guessed)
+        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) return true;
+      return false;
+    };
+    std::vector<int> alike_links, moved_links;
+    std::vector<std::pair<int, int>> alike_pairs, moved_pairs;
+    for (int l : query.environment_links()) (moved(l) ? moved_links : alike_links).push_back(l);
+    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? moved_pairs : alike_pairs).emplace_back(a, b);
+    const bool any = !moved_links.empty() || !moved_pairs.empty();
+    return {world_.make_query(std::move(alike_links), std::move(alike_pairs)),
+            world_.make_query(std::move(moved_links), std::move(moved_pairs)), any};
+  }
+
   void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
     const int n = static_cast<int>(groups_.size());
     paths_.clear();
@@ -397,6 +423,9 @@ class Planner {
     // forbidden), shared by its lookahead guesses and its variants: it holds while the earlier groups'
     // paths stay, so it is cleared whenever the group is reached from the one before.
     std::vector<std::vector<uint8_t>> own_verdicts(n);
+    // The same for the lookahead's links that no later joint with a motion of its own moves (start != goal):
+    // those are posed alike in every lookahead guess, so their verdict is shared by the guesses.
+    std::vector<std::vector<uint8_t>> alike_verdicts(n);
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -487,31 +516,46 @@ class Planner {
           }
         }
       }
-      auto forbidden = [&](const std::vector<double>& p) {
+      // What a cell checks beyond its own query (at a slice's t, what the slice left), split into the part
+      // every guess poses alike (its verdict remembered per cell) and the part the guess moves.
+      const AlikeSplit alike_rest = lookahead && by_parts ? split_alike(k, rest) : AlikeSplit{};
+      const AlikeSplit alike_slice = lookahead && by_parts && !slice_t.empty() ? split_alike(k, split.per_cell) : AlikeSplit{};
+      std::vector<uint8_t>& alike_verdict = alike_verdicts[k];
+      if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
+      // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part
+      // this guess moves and the slices it blocks): each verdict remembered per cell.
+      auto cell_forbidden = [&](const std::vector<double>& p, bool whole) {
         thread_local Eigen::VectorXd config;  // reused: no allocation per cell
         thread_local FigureState state;
         const int64_t cell = by_parts ? grid.represented_cell(p) : -1;
         if (cell < 0) {
           configure(p, config);
           forward_kinematics(figure_, config, state);
-          return checker.in_collision(state, query);
+          if (whole) return checker.in_collision(state, query);
+          return checker.in_collision(state, own_query) || (lookahead && checker.in_collision(state, alike_rest.alike));
         }
-        const CollisionQuery* rest_query = lookahead ? &rest : nullptr;
+        const AlikeSplit* parts = &alike_rest;
         if (!slice_t.empty()) {
           const GridAxis& a = grid.axes()[0];
           const int i = std::clamp(static_cast<int>(std::floor((p[0] - a.lo) / (a.hi - a.lo) * a.cells)), 0, a.cells - 1);
           if (p[0] == slice_t[i]) {
-            if (slice_blocked[i]) return true;
-            rest_query = &split.per_cell;
+            if (whole && slice_blocked[i]) return true;
+            parts = &alike_slice;
           }
         }
         configure(p, config);
         forward_kinematics(figure_, config, state);
-        uint8_t& verdict = own_verdict[static_cast<size_t>(cell)];  // each cell is tested by one thread
+        // Each cell is tested by one thread.
+        uint8_t& verdict = own_verdict[static_cast<size_t>(cell)];
         if (verdict == 0) verdict = checker.in_collision(state, own_query) ? 2 : 1;
         if (verdict == 2) return true;
-        return rest_query != nullptr && checker.in_collision(state, *rest_query);
+        if (!lookahead) return false;
+        uint8_t& alike_v = alike_verdict[static_cast<size_t>(cell)];
+        if (alike_v == 0) alike_v = checker.in_collision(state, parts->alike) ? 2 : 1;
+        if (alike_v == 2) return true;
+        return whole && checker.in_collision(state, parts->moved);
       };
+      auto forbidden = [&](const std::vector<double>& p) { return cell_forbidden(p, true); };
       // An interior slice forbidden whole cuts the grid in two (every step moves t by at most one slice):
       // the guess fails without a search.
       int cut_slice = -1;
@@ -545,6 +589,7 @@ class Planner {
       };
       const auto tg = Clock::now();
       GroupSearchResult found;
+      bool others_hopeless = false;  // the other lookahead guesses cannot find a path either
       if (!g.has_parameter && from == to) {  // the first group does not move: its start is its path
         found.found = true;
         found.path = {from, to};
@@ -582,6 +627,24 @@ class Planner {
           probe_failed = !found.found;
         }
         if (!probe_failed) found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
+        // The other guesses forbid at least what the group's own query and their common part forbid. When
+        // those alone leave no way (or when the guesses differ in nothing), no other guess can find one.
+        if (!found.found && lookahead && pose_mode[k] == 0 && by_parts && s.max_classified_cells == 0) {
+          if (alike_rest.moved_any || alike_slice.moved_any) {
+            GroupSearchSettings probe = s;
+            probe.search = GroupSearchSettings::Search::cells;
+            probe.evaluation = GroupSearchSettings::Evaluation::lazy;
+            probe.clearance_cells = 0;
+            probe.keep_decomposition = false;
+            CspaceGrid common(axes_of(g));
+            const GroupSearchResult without = search_group(
+                common, from, to, [&](const std::vector<double>& p) { return cell_forbidden(p, false); }, probe);
+            others_hopeless = !without.found;
+            r.cells += common.classified();
+          } else {
+            others_hopeless = true;
+          }
+        }
         if (settings_.on_group_search)
           settings_.on_group_search(GroupSnapshot{k, &g, &grid, &found, lookahead,
                                                   s.search == GroupSearchSettings::Search::regions ? "regions" : "cells"});
@@ -632,6 +695,7 @@ class Planner {
         if (k < n) {
           variant[k] = pose_mode[k] = 0;
           own_verdicts[k].clear();
+          alike_verdicts[k].clear();
         }
         continue;
       }
@@ -644,8 +708,16 @@ class Planner {
           settings_.progress("group " + std::to_string(k) + ": no path with the later joints " +
                              (pose_mode[k] == 0 ? "moving" : pose_mode[k] == 1 ? "at their goal" : "at their start") +
                              " (" + std::to_string(grid.classified()) + " cells classified): " + found.failure);
-        if (pose_mode[k] < kPoseModes - 1) ++pose_mode[k];  // the later joints held at their goal, then at their start
-        else variant[k] = kVariants / 2;
+        if (others_hopeless) {
+          if (settings_.progress)
+            settings_.progress("group " + std::to_string(k) + ": the later joints' other poses cannot help (the links they "
+                               "move are not what blocks it)");
+          variant[k] = kVariants / 2;
+        } else if (pose_mode[k] < kPoseModes - 1) {
+          ++pose_mode[k];  // the later joints held at their goal, then at their start
+        } else {
+          variant[k] = kVariants / 2;
+        }
         continue;
       }
       if (r.backtracks >= settings_.backtrack_budget) {

@@ -176,6 +176,25 @@ TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   EXPECT_FALSE(without.failure_reason.empty());
 }
 
+TEST(Planner, LookaheadGuessesThatCannotDifferInWhatBlocksThemAreSkipped) {
+  // The base group's first guess fails: upright (the waist's start and goal), the torso meets the lintel.
+  // The other guesses move only the arms (their start and goal differ), and the search without the arms'
+  // links finds no way either, so neither is tried.
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_clutter.yaml");
+  PlannerSettings s;
+  std::vector<std::string> lines;
+  s.progress = [&](const std::string& line) { lines.push_back(line); };
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  auto said = [&](const std::string& text) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(said("group 0: no path with the later joints moving"));
+  EXPECT_TRUE(said("group 0: the later joints' other poses cannot help"));
+  EXPECT_FALSE(said("group 0: no path with the later joints at their goal"));
+  EXPECT_FALSE(said("group 0: no path with the later joints at their start"));
+}
+
 TEST(Planner, BlockClassificationChangesNothingButTheWork) {
   const Problem p = load_problem(test::kData + "/problems/bomb_robot_simple.yaml");
   PlannerSettings s;
