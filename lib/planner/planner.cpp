@@ -590,6 +590,7 @@ class Planner {
       const auto tg = Clock::now();
       GroupSearchResult found;
       bool others_hopeless = false;  // the other lookahead guesses cannot find a path either
+      int64_t common_cells = 0;      // classified by the search without the links the guesses move
       if (!g.has_parameter && from == to) {  // the first group does not move: its start is its path
         found.found = true;
         found.path = {from, to};
@@ -616,35 +617,36 @@ class Planner {
         // only when the probe found a way.
         const bool lazy = s.search == GroupSearchSettings::Search::cells &&
                           s.evaluation == GroupSearchSettings::Evaluation::lazy;
-        bool probe_failed = false;
-        if (!lazy && lookahead) {
-          GroupSearchSettings probe = s;
-          probe.search = GroupSearchSettings::Search::cells;
-          probe.evaluation = GroupSearchSettings::Evaluation::lazy;
-          probe.clearance_cells = 0;
-          probe.keep_decomposition = false;
+        GroupSearchSettings probe = s;
+        probe.search = GroupSearchSettings::Search::cells;
+        probe.evaluation = GroupSearchSettings::Evaluation::lazy;
+        probe.clearance_cells = 0;
+        probe.keep_decomposition = false;
+        // Every guess forbids at least what the group's own query and the guesses' common part forbid. Where
+        // the guesses differ, the first guess first searches with those alone (their verdicts are remembered
+        // for the guesses): when they leave no way, no guess can find one.
+        const bool guesses_differ = alike_rest.moved_any || alike_slice.moved_any;
+        const bool may_skip = lookahead && pose_mode[k] == 0 && by_parts && s.max_classified_cells == 0;
+        bool common_failed = false;
+        if (may_skip && guesses_differ) {
+          CspaceGrid common(axes_of(g));
+          const GroupSearchResult without = search_group(
+              common, from, to, [&](const std::vector<double>& p) { return cell_forbidden(p, false); }, probe);
+          common_cells = common.classified();
+          if (!without.found) {
+            common_failed = true;
+            found = without;
+            found.failure += " without the links the guesses move";
+          }
+        }
+        bool probe_failed = common_failed;
+        if (!probe_failed && !lazy && lookahead) {
           found = search_group(grid, from, to, forbidden, probe);
           probe_failed = !found.found;
         }
         if (!probe_failed) found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
-        // The other guesses forbid at least what the group's own query and their common part forbid. When
-        // those alone leave no way (or when the guesses differ in nothing), no other guess can find one.
-        if (!found.found && lookahead && pose_mode[k] == 0 && by_parts && s.max_classified_cells == 0) {
-          if (alike_rest.moved_any || alike_slice.moved_any) {
-            GroupSearchSettings probe = s;
-            probe.search = GroupSearchSettings::Search::cells;
-            probe.evaluation = GroupSearchSettings::Evaluation::lazy;
-            probe.clearance_cells = 0;
-            probe.keep_decomposition = false;
-            CspaceGrid common(axes_of(g));
-            const GroupSearchResult without = search_group(
-                common, from, to, [&](const std::vector<double>& p) { return cell_forbidden(p, false); }, probe);
-            others_hopeless = !without.found;
-            r.cells += common.classified();
-          } else {
-            others_hopeless = true;
-          }
-        }
+        // Guesses that differ in nothing fail alike.
+        if (!found.found && may_skip) others_hopeless = common_failed || !guesses_differ;
         if (settings_.on_group_search)
           settings_.on_group_search(GroupSnapshot{k, &g, &grid, &found, lookahead,
                                                   s.search == GroupSearchSettings::Search::regions ? "regions" : "cells"});
@@ -652,7 +654,7 @@ class Planner {
       // Eager classification is the Cspace time; the rest (searches, lazy cells, the lookahead check) search.
       r.time_cspace_s += found.classify_s;
       r.time_search_s += seconds_since(tg) - found.classify_s;
-      r.cells += grid.classified();
+      r.cells += grid.classified() + common_cells;
       // A group left with no path after backtracking takes its assumed straight-line motion, unchecked, and the
       // certificate's local repair is left to fix what collides (reported per group as "assumed").
       bool assumed = false;
@@ -707,7 +709,7 @@ class Planner {
         if (settings_.progress)
           settings_.progress("group " + std::to_string(k) + ": no path with the later joints " +
                              (pose_mode[k] == 0 ? "moving" : pose_mode[k] == 1 ? "at their goal" : "at their start") +
-                             " (" + std::to_string(grid.classified()) + " cells classified): " + found.failure);
+                             " (" + std::to_string(grid.classified() + common_cells) + " cells classified): " + found.failure);
         if (others_hopeless) {
           if (settings_.progress)
             settings_.progress("group " + std::to_string(k) + ": the later joints' other poses cannot help (the links they "
