@@ -1,12 +1,16 @@
 #include "collision/environment_geometry.h"
 
 #include <embree3/rtcore.h>
+#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <mutex>
+#include <new>
 #include <stdexcept>
 #include <thread>
 
@@ -149,11 +153,37 @@ struct EnvironmentGeometry::Field {
   int n[3] = {0, 0, 0};
   int nb[3] = {0, 0, 0};
   std::unique_ptr<std::once_flag[]> once;
-  std::unique_ptr<std::unique_ptr<float[]>[]> storage;
   std::unique_ptr<std::unique_ptr<BrickPieces>[]> pieces;  // per brick not saturated
   std::unique_ptr<std::atomic<float*>[]> bricks;  // published once set up (release/acquire)
   std::unique_ptr<float[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
   bool empty() const { return n[0] == 0; }
+
+  /// The values of a brick not saturated: kNodes floats, NaN, from chunks of 2 MiB (asked to be one huge page
+  /// each: thousands of bricks then cost a few page faults, not one per two bricks).
+  float* new_brick_values() {
+    std::lock_guard<std::mutex> lock(chunk_mutex);
+    if (chunks.empty() || chunk_used + kNodes > kChunkFloats) {
+      void* chunk = std::aligned_alloc(kChunkBytes, kChunkBytes);
+      if (!chunk) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+      madvise(chunk, kChunkBytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
+#endif
+      chunks.emplace_back(static_cast<float*>(chunk));
+      chunk_used = 0;
+    }
+    float* values = chunks.back().get() + chunk_used;
+    chunk_used += kNodes;
+    std::fill(values, values + kNodes, std::numeric_limits<float>::quiet_NaN());
+    return values;
+  }
+  static constexpr size_t kChunkBytes = size_t{2} << 20;
+  static constexpr size_t kChunkFloats = kChunkBytes / sizeof(float);
+  struct FreeChunk {
+    void operator()(float* p) const { std::free(p); }
+  };
+  std::mutex chunk_mutex;
+  std::vector<std::unique_ptr<float, FreeChunk>> chunks;
+  size_t chunk_used = 0;
 };
 
 EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings)
@@ -441,7 +471,6 @@ void EnvironmentGeometry::build_field() const {
         bricks *= f->nb[k];
       }
       f->once = std::make_unique<std::once_flag[]>(bricks);
-      f->storage = std::make_unique<std::unique_ptr<float[]>[]>(bricks);
       f->pieces = std::make_unique<std::unique_ptr<Field::BrickPieces>[]>(bricks);
       f->bricks = std::make_unique<std::atomic<float*>[]>(bricks);
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
@@ -470,7 +499,7 @@ void EnvironmentGeometry::build_field() const {
 }
 
 float* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
-  const Field& f = *field_;
+  Field& f = *field_;
   constexpr int B = Field::kBrick;
   std::call_once(f.once[b], [&] {
     const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
@@ -495,11 +524,8 @@ float* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
     std::stable_sort(pieces->closed_form.begin(), pieces->closed_form.end(), [&](int a, int c) {
       return box_distance(pieces_[a].bounds, centre) < box_distance(pieces_[c].bounds, centre);
     });
-    auto values = std::make_unique<float[]>(Field::kNodes);
-    std::fill(values.get(), values.get() + Field::kNodes, std::numeric_limits<float>::quiet_NaN());
     f.pieces[b] = std::move(pieces);
-    f.storage[b] = std::move(values);
-    f.bricks[b].store(f.storage[b].get(), std::memory_order_release);
+    f.bricks[b].store(f.new_brick_values(), std::memory_order_release);
   });
   return f.bricks[b].load(std::memory_order_acquire);
 }
