@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <utility>
 
 namespace anthroplan {
@@ -183,18 +184,28 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
                   double keep_m) {
   int taken = 0;
   std::vector<double> old_least;
+  // A segment's verdict depends on its two ends alone: each point keeps its number while it stays on the path,
+  // and a pair of points drawn again is not checked again (the tries, and so the result, stay the same).
+  std::vector<uint32_t> id(path.size());
+  for (size_t k = 0; k < id.size(); ++k) id[k] = static_cast<uint32_t>(k);
+  std::unordered_map<uint64_t, bool> segment_verdict;
   for (int t = 0; t < tries && path.size() > 2; ++t) {
     const int n = static_cast<int>(path.size());
     int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
     if (i > j) std::swap(i, j);
     if (j - i < 2) continue;
-    if (!certifier.segment_free(path[i], path[j])) continue;
+    const uint64_t key = (static_cast<uint64_t>(id[i]) << 32) | id[j];
+    const auto known = segment_verdict.find(key);
+    const bool free = known != segment_verdict.end() ? known->second
+                                                      : segment_verdict.emplace(key, certifier.segment_free(path[i], path[j])).first->second;
+    if (!free) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);
       const std::vector<Eigen::VectorXd> along = resample_path({path[i], path[j]}, kShortcutClearanceStep, true);
       if (!keeps_clearance(certifier, along, 1, static_cast<int>(along.size()) - 1, keep_m, old_least)) continue;
     }
     path.erase(path.begin() + i + 1, path.begin() + j);
+    id.erase(id.begin() + i + 1, id.begin() + j);
     ++taken;
   }
   return taken;
