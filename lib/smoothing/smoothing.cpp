@@ -56,6 +56,9 @@ SmoothingSettings::Method parse_smoothing_method(const std::string& name) {
 
 constexpr int kMmaInnerEvaluations = 20;
 constexpr int kMmaDualEvaluations = 1000;
+// The dual solve's relative tolerance (NLopt's default, 1e-14, made the dual solve most of the smoothing time
+// on two_apertures: 1.6 s against 0.6 s at 1e-8, for paths as short and smooth within a few per cent).
+constexpr double kMmaDualTolerance = 1e-8;
 
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -146,6 +149,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
     opt.set_param("inner_maxeval", kMmaInnerEvaluations);
     opt.set_param("dual_maxeval", kMmaDualEvaluations);
+    opt.set_param("dual_ftol_rel", kMmaDualTolerance);
   }
   if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
   std::vector<double> best = x;
