@@ -77,21 +77,22 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
     forward_kinematics(world_.figure(), a + u * delta, state);
     return world_.in_collision(state, query_);
   };
-  std::vector<std::pair<double, double>> stack{{0.0, 1.0}};
-  while (!stack.empty()) {
-    const auto [u0, u1] = stack.back();
-    stack.pop_back();
+  // Breadth-first over the pieces, so that a colliding segment shows it at a coarse level: the verdict is
+  // the same in any order (free exactly when every piece is). A piece's start but the segment's was the
+  // middle of the piece it was split from, checked then: its grid points are checked from the next one on.
+  std::vector<std::pair<double, double>> queue{{0.0, 1.0}};
+  for (size_t next = 0; next < queue.size(); ++next) {
+    const auto [u0, u1] = queue[next];
     if ((u1 - u0) / fine > kGridPointsPerBound) {
       const double mid = 0.5 * (u0 + u1);
       bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
       forward_kinematics(world_.figure(), a + mid * delta, state);
       if (world_.clear_by(state, query_, margins, kRefine)) continue;
       if (world_.in_collision(state, query_)) return false;
-      stack.emplace_back(mid, u1);
-      stack.emplace_back(u0, mid);
+      queue.emplace_back(u0, mid);
+      queue.emplace_back(mid, u1);
       continue;
     }
-    // Pieces come in order along the segment, and the one before ended free: u0 is known free but at 0.
     const int n = static_cast<int>(std::lround((u1 - u0) / fine));
     for (int k = u0 > 0 ? 1 : 0; k <= n; ++k)
       if (collides(u0 + k * fine)) return false;
