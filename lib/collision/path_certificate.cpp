@@ -1,14 +1,18 @@
 #include "collision/path_certificate.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <thread>
 #include <unordered_map>
 #include <utility>
 
 namespace anthroplan {
 
 PathCertifier::PathCertifier(const CollisionWorld& world, const CollisionQuery& query, double discrete_step)
-    : world_(world), query_(query), bound_(world), discrete_step_(discrete_step) {}
+    : world_(world), query_(query), bound_(world), discrete_step_(discrete_step),
+      threads_(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
 
 SegmentCertificate PathCertifier::segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
   SegmentCertificate out;
@@ -71,33 +75,62 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   // are checked at every grid point. (Measured on the shipped problems' shortcuts and repairs.)
   constexpr double kGridPointsPerBound = 4;
   constexpr bool kRefine = false;
-  FigureState state;
-  LinkMargins margins;
-  auto collides = [&](double u) {
-    forward_kinematics(world_.figure(), a + u * delta, state);
-    return world_.in_collision(state, query_);
-  };
   // Breadth-first over the pieces, so that a colliding segment shows it at a coarse level: the verdict is
   // the same in any order (free exactly when every piece is). A piece's start but the segment's was the
   // middle of the piece it was split from, checked then: its grid points are checked from the next one on.
-  std::vector<std::pair<double, double>> queue{{0.0, 1.0}};
-  for (size_t next = 0; next < queue.size(); ++next) {
-    const auto [u0, u1] = queue[next];
-    if ((u1 - u0) / fine > kGridPointsPerBound) {
-      const double mid = 0.5 * (u0 + u1);
-      bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
-      forward_kinematics(world_.figure(), a + mid * delta, state);
-      if (world_.clear_by(state, query_, margins, kRefine)) continue;
-      if (world_.in_collision(state, query_)) return false;
-      queue.emplace_back(u0, mid);
-      queue.emplace_back(mid, u1);
-      continue;
+  // Each worker takes pieces from its own queue from `next` on, and stops when either finds a collision.
+  using Pieces = std::vector<std::pair<double, double>>;
+  std::atomic<bool> collided{false};
+  auto work = [&](Pieces& queue, size_t next, size_t until) {
+    FigureState state;
+    LinkMargins margins;
+    for (; next < queue.size() && next < until; ++next) {
+      if (collided.load(std::memory_order_relaxed)) return next;
+      const auto [u0, u1] = queue[next];
+      if ((u1 - u0) / fine > kGridPointsPerBound) {
+        const double mid = 0.5 * (u0 + u1);
+        bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
+        forward_kinematics(world_.figure(), a + mid * delta, state);
+        if (world_.clear_by(state, query_, margins, kRefine)) continue;
+        if (world_.in_collision(state, query_)) {
+          collided.store(true, std::memory_order_relaxed);
+          return next;
+        }
+        queue.emplace_back(u0, mid);
+        queue.emplace_back(mid, u1);
+        continue;
+      }
+      const int n = static_cast<int>(std::lround((u1 - u0) / fine));
+      for (int k = u0 > 0 ? 1 : 0; k <= n; ++k) {
+        forward_kinematics(world_.figure(), a + (u0 + k * fine) * delta, state);
+        if (world_.in_collision(state, query_)) {
+          collided.store(true, std::memory_order_relaxed);
+          return next;
+        }
+      }
     }
-    const int n = static_cast<int>(std::lround((u1 - u0) / fine));
-    for (int k = u0 > 0 ? 1 : 0; k <= n; ++k)
-      if (collides(u0 + k * fine)) return false;
+    return next;
+  };
+  Pieces queue{{0.0, 1.0}};
+  // A long segment left unsettled after its first levels is split in two halves, one per thread (when there
+  // are two cores): starting a thread costs about as much as a few checks.
+  constexpr size_t kLevelsAlone = 15;          // pieces settled on this thread first (four levels)
+  constexpr double kGridPointsPerThread = 64;  // what the second thread's share must hold at least
+  size_t next = work(queue, 0, kLevelsAlone);
+  if (collided.load()) return false;
+  Pieces rest(queue.begin() + static_cast<std::ptrdiff_t>(next), queue.end());
+  double grid_points = 0;
+  for (const auto& [u0, u1] : rest) grid_points += (u1 - u0) / fine;
+  if (threads_ > 1 && rest.size() >= 2 && grid_points >= 2 * kGridPointsPerThread) {
+    Pieces first(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2));
+    Pieces second(rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2), rest.end());
+    std::thread helper([&] { work(second, 0, SIZE_MAX); });
+    work(first, 0, SIZE_MAX);
+    helper.join();
+  } else {
+    work(rest, 0, SIZE_MAX);
   }
-  return true;
+  return !collided.load();
 }
 
 TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points) {

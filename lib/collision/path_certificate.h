@@ -36,6 +36,7 @@ class PathCertifier {
   /// edges): every point segment() may check lies on the grid of its leaf pieces' ends and midpoints, and it
   /// reports a collision exactly when one of those points collides (a proven piece holds none), so checking
   /// that grid gives the same verdict. Long pieces are first offered to the motion bound's cheaper tiers.
+  /// A long segment is checked on two threads where there are two cores (the verdict is the same).
   bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
   const CollisionWorld& world() const { return world_; }
@@ -47,6 +48,7 @@ class PathCertifier {
   const CollisionQuery& query_;
   MotionBound bound_;
   double discrete_step_;
+  int threads_;  // for segment_free
 };
 
 struct TrajectoryCertificate {
