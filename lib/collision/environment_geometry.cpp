@@ -158,15 +158,18 @@ struct EnvironmentGeometry::Field {
   std::unique_ptr<float[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
   bool empty() const { return n[0] == 0; }
 
-  /// The values of a brick not saturated: kNodes floats, NaN, from chunks of 2 MiB (asked to be one huge page
-  /// each: thousands of bricks then cost a few page faults, not one per two bricks).
+  /// The values of a brick not saturated: kNodes floats, NaN, from chunks that double in size from 64 KiB
+  /// (a link's own field sets up a few bricks) to 2 MiB, each of those asked to be one huge page (the
+  /// environment's field sets up thousands: a few page faults then, not one per two bricks).
   float* new_brick_values() {
     std::lock_guard<std::mutex> lock(chunk_mutex);
-    if (chunks.empty() || chunk_used + kNodes > kChunkFloats) {
-      void* chunk = std::aligned_alloc(kChunkBytes, kChunkBytes);
+    if (chunks.empty() || chunk_used + kNodes > chunk_floats) {
+      chunk_floats = chunks.empty() ? kFirstChunkBytes / sizeof(float) : std::min(2 * chunk_floats, kHugeChunkBytes / sizeof(float));
+      const size_t bytes = chunk_floats * sizeof(float);
+      void* chunk = std::aligned_alloc(bytes == kHugeChunkBytes ? kHugeChunkBytes : 64, bytes);
       if (!chunk) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
-      madvise(chunk, kChunkBytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
+      if (bytes == kHugeChunkBytes) madvise(chunk, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
 #endif
       chunks.emplace_back(static_cast<float*>(chunk));
       chunk_used = 0;
@@ -176,13 +179,14 @@ struct EnvironmentGeometry::Field {
     std::fill(values, values + kNodes, std::numeric_limits<float>::quiet_NaN());
     return values;
   }
-  static constexpr size_t kChunkBytes = size_t{2} << 20;
-  static constexpr size_t kChunkFloats = kChunkBytes / sizeof(float);
+  static constexpr size_t kFirstChunkBytes = size_t{64} << 10;
+  static constexpr size_t kHugeChunkBytes = size_t{2} << 20;
   struct FreeChunk {
     void operator()(float* p) const { std::free(p); }
   };
   std::mutex chunk_mutex;
   std::vector<std::unique_ptr<float, FreeChunk>> chunks;
+  size_t chunk_floats = 0;
   size_t chunk_used = 0;
 };
 
