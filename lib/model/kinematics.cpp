@@ -73,7 +73,8 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
       X_WC.linear() = R_WJ;
       X_WC.translation() = p_WJ + R_WJ * (J.axis * v);
     } else {
-      X_WC.linear() = rotate_about(R_WJ, J.axis, v);
+      // At 0 the rotation is the identity (most of a figure's joints in most of a group's cells: no sin/cos).
+      X_WC.linear() = v == 0.0 ? R_WJ : rotate_about(R_WJ, J.axis, v);
       X_WC.translation() = p_WJ;
     }
   }
