@@ -1,6 +1,7 @@
 #include "model/figure.h"
 
 #include <algorithm>
+#include <atomic>
 #include <set>
 
 #include "core/error.h"
@@ -10,6 +11,8 @@ namespace anthroplan {
 Figure::Figure(std::string name, std::vector<Link> links, std::vector<Body> bodies, std::vector<Joint> joints,
                const std::vector<std::pair<std::string, std::string>>& disabled_pairs)
     : name_(std::move(name)), links_(std::move(links)), bodies_(std::move(bodies)), joints_(std::move(joints)) {
+  static std::atomic<uint64_t> assembled{0};
+  id_ = ++assembled;
   for (size_t j = 0; j < joints_.size(); ++j) {
     Joint& J = joints_[j];
     if (J.type == JointType::fixed || J.mimic_leader >= 0) continue;

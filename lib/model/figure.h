@@ -5,6 +5,7 @@
 /// Links joined by fixed joints form one rigid *body*; kinematics works on bodies, and every link is a fixed
 /// offset X_BL from its body's frame. Virtual base joints (FORMATS.md: base_x, base_y, base_z, base_yaw)
 /// are ordinary joints in front of the root link whose intermediate bodies carry no link.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ class Figure {
          const std::vector<std::pair<std::string, std::string>>& disabled_pairs);
 
   const std::string& name() const { return name_; }
+  /// Unique to this figure among those assembled in the process (copies share it: they are the same figure).
+  uint64_t id() const { return id_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<Body>& bodies() const { return bodies_; }
   const std::vector<Joint>& joints() const { return joints_; }
@@ -99,6 +102,7 @@ class Figure {
 
  private:
   std::string name_;
+  uint64_t id_ = 0;
   std::vector<Link> links_;
   std::vector<Body> bodies_;
   std::vector<Joint> joints_;

@@ -35,13 +35,18 @@ inline Eigen::Matrix3d rotate_about(const Eigen::Matrix3d& R, const Vec3& axis, 
 
 void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureState& state) {
   const auto& joints = figure.joints();
-  if (state.X_WB.size() != figure.bodies().size()) state.X_WB.assign(figure.bodies().size(), Pose::Identity());
-  state.joint_value.assign(joints.size(), 0.0);
-  // Bodies without a moving joint are fixed to the world at identity.
-  for (size_t b = 0; b < figure.bodies().size(); ++b)
-    if (figure.bodies()[b].parent_joint < 0) state.X_WB[b] = Pose::Identity();
+  const size_t bodies = figure.bodies().size();
+  const bool reuse = state.figure_id == figure.id() && state.X_WB.size() == bodies && state.joint_value.size() == joints.size();
+  if (!reuse) {
+    state.X_WB.assign(bodies, Pose::Identity());  // bodies without a moving joint stay at identity
+    state.figure_id = 0;  // until posed whole
+  }
+  thread_local std::vector<double> value;
+  thread_local std::vector<char> moved;  // per body: posed anew by this call
+  value.assign(joints.size(), 0.0);
+  moved.assign(bodies, reuse ? 0 : 1);
   for (size_t j = 0; j < joints.size(); ++j)
-    if (joints[j].dof >= 0) state.joint_value[j] = q[joints[j].dof];
+    if (joints[j].dof >= 0) value[j] = q[joints[j].dof];
   for (size_t j = 0; j < joints.size(); ++j) {
     if (joints[j].mimic_leader < 0) continue;
     // q_j = m * q_leader + offset, through a chain of mimics (acyclic: checked when loading).
@@ -52,11 +57,14 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
       m *= joints[k].mimic_multiplier;
       k = joints[k].mimic_leader;
     }
-    state.joint_value[j] = m * state.joint_value[k] + offset;
+    value[j] = m * value[k] + offset;
   }
   for (size_t j = 0; j < joints.size(); ++j) {
     const Joint& J = joints[j];
-    const double v = state.joint_value[j];
+    const double v = value[j];
+    // Unchanged: the same value below an unmoved parent gives the pose it has (NaN always recomputes).
+    if (reuse && v == state.joint_value[j] && (J.parent_body < 0 || !moved[J.parent_body])) continue;
+    moved[J.child_body] = 1;
     Pose& X_WC = state.X_WB[J.child_body];
     Eigen::Matrix3d R_WJ;
     Vec3 p_WJ;
@@ -78,6 +86,8 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
       X_WC.translation() = p_WJ;
     }
   }
+  state.joint_value.assign(value.begin(), value.end());
+  state.figure_id = figure.id();
 }
 
 Eigen::MatrixXd point_jacobian(const Figure& figure, const FigureState& state, int link, const Vec3& p_LQ) {

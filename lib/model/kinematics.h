@@ -1,6 +1,7 @@
 #pragma once
 /// Forward kinematics and Jacobians: free functions of a Figure and a FigureState scratch.
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "model/figure.h"
@@ -11,9 +12,12 @@ namespace anthroplan {
 struct FigureState {
   std::vector<Pose> X_WB;          ///< per body
   std::vector<double> joint_value; ///< per joint (mimic joints resolved; fixed joints 0)
+  uint64_t figure_id = 0;          ///< the figure posed (Figure::id()), 0: none yet
 };
 
-/// Poses every body of `figure` at configuration q (size dof_count()). O(number of joints).
+/// Poses every body of `figure` at configuration q (size dof_count()). O(number of joints). When `state`
+/// holds this figure's poses at another configuration, only the joints whose value changed, and those below
+/// them, are recomputed (a grid's neighbouring cells differ in a few joints): the same poses, bit for bit.
 /// @pre q.size() == figure.dof_count(). Values outside the limits are used as they are.
 void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureState& state);
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "model/kinematics.h"
 #include "model/tiny_arm.h"
 #include "model/urdf_loader.h"
@@ -115,6 +117,58 @@ TEST(PointJacobian, AgreesWithFiniteDifferencesOnBaxterAndTheHuman) {
   h.base.type = BaseSpec::Type::planar_z;
   h.base.x_lo = -1; h.base.x_hi = 1; h.base.y_lo = -1; h.base.y_hi = 1; h.base.z_lo = 0.5; h.base.z_hi = 1.2;
   expect_jacobians_match(load_figure(h), 7);
+}
+
+/// Poses from a state reused across configurations (only changed joints recomputed) against a fresh state's,
+/// bit for bit.
+void expect_reuse_matches_fresh(const Figure& f, uint64_t seed) {
+  Rng rng(seed);
+  FigureState reused;
+  Eigen::VectorXd q = f.random_configuration(rng);
+  for (int step = 0; step < 300; ++step) {
+    // Change a few DOFs (none, one, some, all), sometimes to 0 (no rotation) or back to an earlier value.
+    const Eigen::VectorXd r = f.random_configuration(rng);
+    const int kind = step % 4;
+    for (int d = 0; d < f.dof_count(); ++d) {
+      const bool change = kind == 3 || (kind == 1 && d == step % f.dof_count()) || (kind == 2 && rng.uniform() < 0.2);
+      if (change) q[d] = rng.uniform() < 0.3 ? std::clamp(0.0, f.lower(d), f.upper(d)) : r[d];
+    }
+    forward_kinematics(f, q, reused);
+    FigureState fresh;
+    forward_kinematics(f, q, fresh);
+    ASSERT_EQ(reused.X_WB.size(), fresh.X_WB.size());
+    for (size_t b = 0; b < fresh.X_WB.size(); ++b)
+      ASSERT_TRUE(reused.X_WB[b].matrix() == fresh.X_WB[b].matrix()) << "step " << step << ", body " << b;
+    ASSERT_EQ(reused.joint_value, fresh.joint_value);
+  }
+}
+
+TEST(ForwardKinematics, AReusedStateRecomputesWhatChangedAndGivesTheSamePosesBitForBit) {
+  BaseSpec base;
+  base.type = BaseSpec::Type::planar;
+  base.x_lo = -1; base.x_hi = 1; base.y_lo = -1; base.y_hi = 1;
+  expect_reuse_matches_fresh(tiny(base), 1);  // mimic joints follow their leader
+  FigureSource h;
+  h.urdf_path = test::kHumanGazeboUrdf;
+  h.base.type = BaseSpec::Type::planar_z;
+  h.base.x_lo = -1; h.base.x_hi = 1; h.base.y_lo = -1; h.base.y_hi = 1; h.base.z_lo = 0.5; h.base.z_hi = 1.2;
+  expect_reuse_matches_fresh(load_figure(h), 2);
+}
+
+TEST(ForwardKinematics, AStateHandedToAnotherFigurePosesThatFigure) {
+  // Two figures of the same shape (same counts) but other joint origins: the state must not keep the first's.
+  BaseSpec near, far;
+  near.type = far.type = BaseSpec::Type::planar;
+  near.x_lo = far.x_lo = -1; near.x_hi = far.x_hi = 1; near.y_lo = far.y_lo = -1; near.y_hi = far.y_hi = 1;
+  far.origin = pose_from_xyz_rpy(Vec3(0, 0, 0.5), Vec3(0, 0, 0));
+  const Figure a = tiny(near), b = tiny(far);
+  const Eigen::VectorXd q = Eigen::VectorXd::Zero(a.dof_count());
+  FigureState shared, fresh;
+  forward_kinematics(a, q, shared);
+  forward_kinematics(b, q, shared);
+  forward_kinematics(b, q, fresh);
+  for (size_t k = 0; k < fresh.X_WB.size(); ++k) EXPECT_TRUE(shared.X_WB[k].matrix() == fresh.X_WB[k].matrix());
+  EXPECT_NE(a.id(), b.id());
 }
 
 }  // namespace
