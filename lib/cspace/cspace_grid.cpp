@@ -46,13 +46,21 @@ void CspaceGrid::pin(const std::vector<double>& point) {
 }
 
 std::vector<double> CspaceGrid::centre(int64_t cell) const {
-  for (const auto& [c, p] : pins_)
-    if (c == cell) return p;
-  const std::vector<int> c = coords(cell);
-  std::vector<double> p(dims());
+  std::vector<double> p;
+  centre(cell, p);
+  return p;
+}
+
+void CspaceGrid::centre(int64_t cell, std::vector<double>& p) const {
+  for (const auto& [c, pinned] : pins_)
+    if (c == cell) {
+      p = pinned;
+      return;
+    }
+  const std::array<int, 4> c = coords4(cell);
+  p.resize(static_cast<size_t>(dims()));
   for (int a = 0; a < dims(); ++a)
     p[a] = axes_[a].lo + (c[a] + 0.5) * (axes_[a].hi - axes_[a].lo) / axes_[a].cells;
-  return p;
 }
 
 int64_t CspaceGrid::represented_cell(const std::vector<double>& point) const {
@@ -67,12 +75,12 @@ int64_t CspaceGrid::represented_cell(const std::vector<double>& point) const {
 }
 
 int64_t CspaceGrid::cell_of(const std::vector<double>& point) const {
-  std::vector<int> c(dims());
+  int64_t i = 0;
   for (int a = 0; a < dims(); ++a) {
     const double u = (point[a] - axes_[a].lo) / (axes_[a].hi - axes_[a].lo) * axes_[a].cells;
-    c[a] = std::clamp(static_cast<int>(std::floor(u)), 0, axes_[a].cells - 1);
+    i += std::clamp(static_cast<int>(std::floor(u)), 0, axes_[a].cells - 1) * stride_[a];
   }
-  return index(c);
+  return i;
 }
 
 int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockTest& block_free) {
@@ -173,9 +181,11 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
     }
   }
   if (cells < kMinBlockCells || !block_free) {
+    std::vector<double> point;
     for_each_cell([&](int64_t k) {
       if (state_[k] != 0) return;
-      state_[k] = test(centre(k)) ? 2 : 1;
+      centre(k, point);
+      state_[k] = test(point) ? 2 : 1;
       ++counts.cells;
       ++counts.cell_tests;
     });
@@ -191,7 +201,9 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
 
 bool CspaceGrid::forbidden(int64_t cell, const CellTest& test) {
   if (state_[cell] == 0) {
-    state_[cell] = test(centre(cell)) ? 2 : 1;
+    thread_local std::vector<double> point;  // reused: no allocation per cell
+    centre(cell, point);
+    state_[cell] = test(point) ? 2 : 1;
     ++classified_;
     ++cell_tests_;
   }

@@ -46,6 +46,8 @@ class CspaceGrid {
   int64_t index(const std::vector<int>& coords) const;
   /// The point that represents a cell: its centre, or the point pinned to it.
   std::vector<double> centre(int64_t cell) const;
+  /// The same into `point` (no allocation once it has the size).
+  void centre(int64_t cell, std::vector<double>& point) const;
   /// Makes `point` represent its cell (classification and paths use it instead of the centre): the start
   /// and goal of a search, which are known and need not lie on a cell centre. @pre nothing classified yet.
   void pin(const std::vector<double>& point);

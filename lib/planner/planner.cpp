@@ -285,7 +285,7 @@ class Planner {
   /// Widens [lo, hi] (per DOF) to hold the values of the DOFs of groups 0..k while group k's parameter runs
   /// over [t0, t1].
   void chain_ranges(int k, double t0, double t1, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
-    std::vector<double> plo, phi;
+    thread_local std::vector<double> plo, phi;  // reused: no allocation per block
     for (; k >= 0; --k) {
       paths_[k].range(std::clamp(t0, 0.0, 1.0), std::clamp(t1, 0.0, 1.0), plo, phi);
       const GroupSpec& g = groups_[k];
@@ -565,15 +565,19 @@ class Planner {
       // than it can move within the box: its own joints by the box's half-widths, earlier groups' joints as
       // far as their paths take them over the box's range of t, and lookahead joints with their progress.
       auto block_free = [&](const std::vector<double>& c, const std::vector<double>& half) {
-        const Eigen::VectorXd q = configuration(c);
-        Eigen::VectorXd lo = q, hi = q;
+        thread_local Eigen::VectorXd q, lo, hi, dev;  // reused: no allocation per block
+        thread_local LinkMargins margins;
+        thread_local FigureState state;
+        configure(c, q);
+        lo = q;
+        hi = q;
         const int off = g.has_parameter ? 1 : 0;
         if (g.has_parameter) chain_ranges(k - 1, c[0] - half[0], c[0] + half[0], lo, hi);
         for (size_t i = 0; i < g.dofs.size(); ++i) {
           lo[g.dofs[i]] = std::min(lo[g.dofs[i]], c[off + i] - half[off + i]);
           hi[g.dofs[i]] = std::max(hi[g.dofs[i]], c[off + i] + half[off + i]);
         }
-        Eigen::VectorXd dev = (hi - q).cwiseMax(q - lo);
+        dev = (hi - q).cwiseMax(q - lo);
         if (lookahead && pose_mode[k] == 0) {
           const double u = progress(g, c);
           const double du = g.has_parameter ? std::max(std::clamp(c[0] + half[0], 0.0, 1.0) - u, u - std::clamp(c[0] - half[0], 0.0, 1.0))
@@ -581,9 +585,7 @@ class Planner {
           for (int d = 0; d < figure_.dof_count(); ++d)
             if (later[d]) dev[d] = std::max(dev[d], std::abs(problem_.goal[d] - problem_.start[d]) * du);
         }
-        LinkMargins margins;
         bound_.link_margins(dev, margins);
-        FigureState state;
         forward_kinematics(figure_, q, state);
         return world_.clear_by(state, query, margins, false);
       };
