@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "collision/embree_device.h"
+
 namespace anthroplan {
 
 namespace {
@@ -223,8 +225,7 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
     for (int i : closed_form_pieces_) pieces_[i].is_box = pieces_[i].is_prism = false;
     closed_form_pieces_.clear();
   }
-  embree_->device = rtcNewDevice("threads=1");
-  if (!embree_->device) throw std::runtime_error("Embree: cannot create a device");
+  embree_->device = retain_shared_embree_device();
   embree_->scene = rtcNewScene(embree_->device);
   for (size_t i = 0; i < pieces_.size(); ++i) {
     if (pieces_[i].closed_form()) continue;

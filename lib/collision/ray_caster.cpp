@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "collision/embree_device.h"
+
 namespace anthroplan {
 
 struct RayCaster::Impl {
@@ -18,8 +20,7 @@ struct RayCaster::Impl {
 };
 
 RayCaster::RayCaster(const std::vector<TriangleMesh>& meshes) : impl_(std::make_unique<Impl>()) {
-  impl_->device = rtcNewDevice("threads=1");
-  if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
+  impl_->device = retain_shared_embree_device();
   impl_->scene = rtcNewScene(impl_->device);
   for (size_t m = 0; m < meshes.size(); ++m) {
     const TriangleMesh& mesh = meshes[m];
