@@ -46,7 +46,7 @@ const char* kHelp =
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
     "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints;\n"
     "                             ompl: OMPL's PathSimplifier (the baseline)\n"
-    "  --smoothing-algorithm A    gradient (default: MMA, analytic gradients) or derivative_free (COBYLA)\n"
+    "  --smoothing-algorithm A    gradient (default: CCSAQ, analytic gradients) or derivative_free (COBYLA)\n"
     "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.02)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"

@@ -54,11 +54,14 @@ SmoothingSettings::Method parse_smoothing_method(const std::string& name) {
   throw std::invalid_argument("smoothing method must be none, shortcut or nlopt, not '" + name + "'");
 }
 
-constexpr int kMmaInnerEvaluations = 20;
-constexpr int kMmaDualEvaluations = 1000;
+// The gradient-based optimizer: CCSAQ, Svanberg's conservative convex separable approximations with
+// quadratic terms (NLopt's MMA family). Against MMA on the shipped problems it took half the smoothing time on
+// two_apertures, box_reach and human48_two_apertures, as much on the others, for paths as short and smooth.
+constexpr int kCcsaInnerEvaluations = 20;
+constexpr int kCcsaDualEvaluations = 1000;
 // The dual solve's relative tolerance (NLopt's default, 1e-14, made the dual solve most of the smoothing time
-// on two_apertures: 1.6 s against 0.6 s at 1e-8, for paths as short and smooth within a few per cent).
-constexpr double kMmaDualTolerance = 1e-8;
+// on two_apertures: 1.6 s against 0.6 s at 1e-8 with MMA, for paths as short and smooth within a few per cent).
+constexpr double kCcsaDualTolerance = 1e-8;
 
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -136,7 +139,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       hi[i] = figure.upper(wp.active[a]);
       x[i] = std::clamp(x[i], lo[i], hi[i]);
     }
-  nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_MMA : nlopt::LN_COBYLA, n);
+  nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, n);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_min_objective(objective_callback, &wp);
@@ -144,12 +147,12 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   opt.set_maxeval(s.max_evaluations);
   opt.set_xtol_rel(1e-5);
   opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
-  // MMA's inner loop and its dual solve, bounded: with many active constraints an unbounded dual solve can
+  // The inner loop and the dual solve, bounded: with many active constraints an unbounded dual solve can
   // take far longer than every evaluation together (and the outer iterations recover what it leaves).
   if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
-    opt.set_param("inner_maxeval", kMmaInnerEvaluations);
-    opt.set_param("dual_maxeval", kMmaDualEvaluations);
-    opt.set_param("dual_ftol_rel", kMmaDualTolerance);
+    opt.set_param("inner_maxeval", kCcsaInnerEvaluations);
+    opt.set_param("dual_maxeval", kCcsaDualEvaluations);
+    opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
   }
   if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
   std::vector<double> best = x;

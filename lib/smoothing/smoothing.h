@@ -13,7 +13,8 @@ namespace anthroplan {
 
 struct SmoothingSettings {
   enum class Method { none, shortcut, nlopt } method = Method::nlopt;
-  /// NLopt: gradient-based (MMA with analytic gradients) or derivative-free (COBYLA), for the ablation.
+  /// NLopt: gradient-based (CCSAQ, of the MMA family, with analytic gradients) or derivative-free (COBYLA), for
+  /// the ablation.
   enum class Algorithm { gradient, derivative_free } algorithm = Algorithm::gradient;
   /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or the
   /// least clearance along the input where that was less (measured by sphere covers: lower bounds).
