@@ -276,13 +276,14 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
       new_length += (trial[k] - trial[k - 1]).norm();
     }
     if (new_length >= old_length - 1e-9) continue;
-    bool free = true;
-    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment_free(trial[k - 1], trial[k]);
-    if (!free) continue;
+    // Both must hold; the clearance at the trial's points is the cheaper to refute, so it goes first.
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
       least_clearance(certifier, path, i + 1, j, keep_m, old_least);
       if (!keeps_clearance(certifier, trial, 1, j - i, keep_m, old_least)) continue;
     }
+    bool free = true;
+    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment_free(trial[k - 1], trial[k]);
+    if (!free) continue;
     std::copy(trial.begin(), trial.end(), path.begin() + i);
     ++taken;
   }
