@@ -360,9 +360,6 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
       // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
       if (link_env_conservative(state, l)) continue;
       if (fallback && link_env_certain(state, l)) return true;
-      // A face plane of each nearby piece with the link's hull outside it (a track on the floor): cheaper
-      // than the hulls' relation, and never "apart" where that would not be.
-      if (link_env_separated(state, l, 0.0, 0.0)) continue;
       const HullRelation hull = link_env_hull_relation(state, l);
       if (hull == HullRelation::apart) continue;
       if (!fallback || hull == HullRelation::overlap) return true;
