@@ -355,53 +355,39 @@ class Planner {
     return world_.make_query(std::move(links), std::move(pairs));
   }
 
-  /// Group k's query split in two: the links and link pairs that none of group k's own joints moves, whose
-  /// poses in its grid depend on the parameter t alone (earlier groups played back, later ones with their
-  /// lookahead progress), and the rest. The first part has one verdict per slice of t; the second is what a
-  /// cell must still check. `per_slice_any`: the first part is not empty.
-  struct SplitQuery {
-    CollisionQuery per_slice, per_cell;
-    bool per_slice_any = false;
+  /// A query split in two: the links and link pairs that none of `dofs` moves, and the rest (a pair is moved
+  /// when either link is). Used twice: with group k's own DOFs, the first part is posed by t alone in its grid
+  /// (earlier groups played back, later ones with their lookahead progress) and has one verdict per slice of
+  /// t; with the later DOFs whose start and goal differ, the first part is posed alike by every lookahead
+  /// guess (the straight line, held at the goal, held at the start).
+  struct QuerySplit {
+    CollisionQuery unmoved, moved;
+    bool unmoved_any = false, moved_any = false;
   };
-  SplitQuery split_query(int k, const CollisionQuery& query) const {
+  QuerySplit split_by_dofs(const CollisionQuery& query, const std::vector<int>& dofs) const {
     auto moved = [&](int l) {
-      for (int d : groups_[k].dofs)
+      for (int d : dofs)
         if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) return true;
       return false;
     };
-    std::vector<int> slice_links, cell_links;
-    std::vector<std::pair<int, int>> slice_pairs, cell_pairs;
-    for (int l : query.environment_links()) (moved(l) ? cell_links : slice_links).push_back(l);
-    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? cell_pairs : slice_pairs).emplace_back(a, b);
-    const bool any = !slice_links.empty() || !slice_pairs.empty();
-    return {world_.make_query(std::move(slice_links), std::move(slice_pairs)),
-            world_.make_query(std::move(cell_links), std::move(cell_pairs)), any};
+    std::vector<int> unmoved_links, moved_links;
+    std::vector<std::pair<int, int>> unmoved_pairs, moved_pairs;
+    for (int l : query.environment_links()) (moved(l) ? moved_links : unmoved_links).push_back(l);
+    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? moved_pairs : unmoved_pairs).emplace_back(a, b);
+    QuerySplit out;
+    out.unmoved_any = !unmoved_links.empty() || !unmoved_pairs.empty();
+    out.moved_any = !moved_links.empty() || !moved_pairs.empty();
+    out.unmoved = world_.make_query(std::move(unmoved_links), std::move(unmoved_pairs));
+    out.moved = world_.make_query(std::move(moved_links), std::move(moved_pairs));
+    return out;
   }
-
-  /// A lookahead query of group k split in two: the links and pairs that no later joint with a motion of its
-  /// own (start != goal) moves, posed alike by every lookahead guess (the straight line, held at the goal,
-  /// held at the start), and the rest. `moved_any`: the second part is not empty.
-  struct AlikeSplit {
-    CollisionQuery alike, moved;
-    bool moved_any = false;
-  };
-  AlikeSplit split_alike(int k, const CollisionQuery& query) const {
-    std::vector<int> guessed;  // later DOFs whose pose differs between the guesses
+  /// The later DOFs whose pose differs between the lookahead guesses of group k.
+  std::vector<int> guessed_dofs(int k) const {
+    std::vector<int> guessed;
     for (size_t j = k + 1; j < groups_.size(); ++j)
       for (int d : groups_[j].dofs)
         if (problem_.start[d] != problem_.goal[d]) guessed.push_back(d);
-    auto moved = [&](int l) {
-      for (int d : guessed)
-        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) return true;
-      return false;
-    };
-    std::vector<int> alike_links, moved_links;
-    std::vector<std::pair<int, int>> alike_pairs, moved_pairs;
-    for (int l : query.environment_links()) (moved(l) ? moved_links : alike_links).push_back(l);
-    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? moved_pairs : alike_pairs).emplace_back(a, b);
-    const bool any = !moved_links.empty() || !moved_pairs.empty();
-    return {world_.make_query(std::move(alike_links), std::move(alike_pairs)),
-            world_.make_query(std::move(moved_links), std::move(moved_pairs)), any};
+    return guessed;
   }
 
   void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
@@ -501,10 +487,10 @@ class Planner {
       if (by_parts && own_verdict.empty()) own_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       std::vector<double> slice_t;
       std::vector<char> slice_blocked;
-      SplitQuery split;
+      QuerySplit split;
       if (lookahead && by_parts && g.has_parameter) {
-        split = split_query(k, rest);
-        if (split.per_slice_any) {
+        split = split_by_dofs(rest, g.dofs);
+        if (split.unmoved_any) {
           const GridAxis& a = grid.axes()[0];
           for (int i = 0; i < a.cells; ++i) {
             std::vector<double> p = from;
@@ -512,14 +498,15 @@ class Planner {
             FigureState state;
             forward_kinematics(figure_, configuration(p), state);
             slice_t.push_back(p[0]);
-            slice_blocked.push_back(checker.in_collision(state, split.per_slice));
+            slice_blocked.push_back(checker.in_collision(state, split.unmoved));
           }
         }
       }
       // What a cell checks beyond its own query (at a slice's t, what the slice left), split into the part
       // every guess poses alike (its verdict remembered per cell) and the part the guess moves.
-      const AlikeSplit alike_rest = lookahead && by_parts ? split_alike(k, rest) : AlikeSplit{};
-      const AlikeSplit alike_slice = lookahead && by_parts && !slice_t.empty() ? split_alike(k, split.per_cell) : AlikeSplit{};
+      const QuerySplit alike_rest = lookahead && by_parts ? split_by_dofs(rest, guessed_dofs(k)) : QuerySplit{};
+      const QuerySplit alike_slice =
+          lookahead && by_parts && !slice_t.empty() ? split_by_dofs(split.moved, guessed_dofs(k)) : QuerySplit{};
       std::vector<uint8_t>& alike_verdict = alike_verdicts[k];
       if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part
@@ -532,9 +519,9 @@ class Planner {
           configure(p, config);
           forward_kinematics(figure_, config, state);
           if (whole) return checker.in_collision(state, query);
-          return checker.in_collision(state, own_query) || (lookahead && checker.in_collision(state, alike_rest.alike));
+          return checker.in_collision(state, own_query) || (lookahead && checker.in_collision(state, alike_rest.unmoved));
         }
-        const AlikeSplit* parts = &alike_rest;
+        const QuerySplit* parts = &alike_rest;
         if (!slice_t.empty()) {
           const GridAxis& a = grid.axes()[0];
           const int i = std::clamp(static_cast<int>(std::floor((p[0] - a.lo) / (a.hi - a.lo) * a.cells)), 0, a.cells - 1);
@@ -551,7 +538,7 @@ class Planner {
         if (verdict == 2) return true;
         if (!lookahead) return false;
         uint8_t& alike_v = alike_verdict[static_cast<size_t>(cell)];
-        if (alike_v == 0) alike_v = checker.in_collision(state, parts->alike) ? 2 : 1;
+        if (alike_v == 0) alike_v = checker.in_collision(state, parts->unmoved) ? 2 : 1;
         if (alike_v == 2) return true;
         return whole && checker.in_collision(state, parts->moved);
       };
