@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <system_error>
 #include <thread>
 #include <unordered_map>
 #include <utility>
@@ -124,9 +125,14 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   if (threads_ > 1 && rest.size() >= 2 && grid_points >= 2 * kGridPointsPerThread) {
     Pieces first(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2));
     Pieces second(rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2), rest.end());
-    std::thread helper([&] { work(second, 0, SIZE_MAX); });
+    std::thread helper;
+    try {
+      helper = std::thread([&] { work(second, 0, SIZE_MAX); });
+    } catch (const std::system_error&) {  // no thread to be had: this one takes both halves
+      work(second, 0, SIZE_MAX);
+    }
     work(first, 0, SIZE_MAX);
-    helper.join();
+    if (helper.joinable()) helper.join();
   } else {
     work(rest, 0, SIZE_MAX);
   }
