@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <system_error>
 #include <thread>
 #include <unordered_map>
@@ -62,7 +63,8 @@ SegmentCertificate PathCertifier::segment(const Eigen::VectorXd& a, const Eigen:
   return out;
 }
 
-bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const CollisionQuery* only) const {
+  const CollisionQuery& query = only ? *only : query_;
   const Eigen::VectorXd delta = b - a;
   const Eigen::VectorXd abs_delta = delta.cwiseAbs();
   const double full_step = abs_delta.maxCoeff();
@@ -92,8 +94,8 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
         const double mid = 0.5 * (u0 + u1);
         bound_.link_margins(abs_delta * (0.5 * (u1 - u0)), margins);
         forward_kinematics(world_.figure(), a + mid * delta, state);
-        if (world_.clear_by(state, query_, margins, kRefine)) continue;
-        if (world_.in_collision(state, query_)) {
+        if (world_.clear_by(state, query, margins, kRefine)) continue;
+        if (world_.in_collision(state, query)) {
           collided.store(true, std::memory_order_relaxed);
           return next;
         }
@@ -104,7 +106,7 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
       const int n = static_cast<int>(std::lround((u1 - u0) / fine));
       for (int k = u0 > 0 ? 1 : 0; k <= n; ++k) {
         forward_kinematics(world_.figure(), a + (u0 + k * fine) * delta, state);
-        if (world_.in_collision(state, query_)) {
+        if (world_.in_collision(state, query)) {
           collided.store(true, std::memory_order_relaxed);
           return next;
         }
@@ -258,6 +260,22 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   const int dofs = static_cast<int>(path.front().size());
   std::vector<double> old_least;
   std::vector<Eigen::VectorXd> trial;
+  // Per joint, the certifier's links it moves and the pairs with one of them (built when first drawn).
+  std::vector<std::unique_ptr<CollisionQuery>> moved_by(dofs);
+  auto moved_query = [&](int d) -> const CollisionQuery& {
+    if (!moved_by[d]) {
+      const Eigen::MatrixXd& c = certifier.bound().coefficients();
+      auto moves = [&](int l) { return c(l, d) > 0; };
+      std::vector<int> links;
+      std::vector<std::pair<int, int>> pairs;
+      for (int l : certifier.query().environment_links())
+        if (moves(l)) links.push_back(l);
+      for (const auto& [a, b] : certifier.query().self_pairs())
+        if (moves(a) || moves(b)) pairs.emplace_back(a, b);
+      moved_by[d] = std::make_unique<CollisionQuery>(certifier.world().make_query(std::move(links), std::move(pairs)));
+    }
+    return *moved_by[d];
+  };
   for (int t = 0; t < tries; ++t) {
     const int n = static_cast<int>(path.size());
     int i = static_cast<int>(rng.uniform() * n), j = static_cast<int>(rng.uniform() * n);
@@ -288,7 +306,9 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
       if (!keeps_clearance(certifier, trial, 1, j - i, keep_m, old_least)) continue;
     }
     bool free = true;
-    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k) free = certifier.segment_free(trial[k - 1], trial[k]);
+    const CollisionQuery& changed = moved_query(d);
+    for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k)
+      free = certifier.segment_free(trial[k - 1], trial[k], &changed);
     if (!free) continue;
     std::copy(trial.begin(), trial.end(), path.begin() + i);
     ++taken;

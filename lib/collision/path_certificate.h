@@ -37,11 +37,13 @@ class PathCertifier {
   /// reports a collision exactly when one of those points collides (a proven piece holds none), so checking
   /// that grid gives the same verdict. Long pieces are first offered to the motion bound's cheaper tiers.
   /// A long segment is checked on two threads where there are two cores (the verdict is the same).
-  bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  /// With `only`, the segment is checked for that query's links and pairs instead of the certifier's.
+  bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const CollisionQuery* only = nullptr) const;
 
   const CollisionWorld& world() const { return world_; }
   const CollisionQuery& query() const { return query_; }
   double discrete_step() const { return discrete_step_; }
+  const MotionBound& bound() const { return bound_; }
 
  private:
   const CollisionWorld& world_;
@@ -81,8 +83,10 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
 /// length, from its value at i to its value at j over the points between, the other joints unchanged. Kept
 /// when every changed segment passes the certifier, the path gets shorter, and no link's clearance over the
 /// changed points falls below the lesser of `keep_m` and what it was there (the links' clearance lower
-/// bounds, CollisionWorld::link_clearance_lower_bounds; keep_m 0: not checked).
-/// Returns the number kept.
+/// bounds, CollisionWorld::link_clearance_lower_bounds; keep_m 0: not checked). A changed segment is checked
+/// for the links that joint moves (and the pairs with one of them) only: the others make the motion of the
+/// path's own segment there, which @pre the certifier passed (a path of certified segments, or of pieces of
+/// them). Returns the number kept.
 int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& path, int tries, int window,
                           double keep_m, Rng& rng);
 

@@ -207,5 +207,38 @@ TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
   EXPECT_TRUE(ends.certified);
 }
 
+TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
+  // A segment into a collision: free for a query of links that stay clear, not for the full one, and for a
+  // query of the colliding links exactly as for the full one.
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  Rng rng(5);
+  FigureState state;
+  Eigen::VectorXd hit;
+  std::vector<Contact> contacts;
+  do {
+    hit = p.figure->random_configuration(rng);
+    forward_kinematics(*p.figure, hit, state);
+    contacts.clear();
+  } while (!world.in_collision_exact(state, world.full_query(), &contacts));
+  std::vector<char> touching(p.figure->links().size(), 0);
+  for (const Contact& c : contacts) {
+    touching[c.link_a] = 1;
+    if (c.link_b >= 0) touching[c.link_b] = 1;
+  }
+  std::vector<int> clear_links, touching_links;
+  for (int l : world.full_query().environment_links()) (touching[l] ? touching_links : clear_links).push_back(l);
+  const CollisionQuery clear = world.make_query(clear_links, {});
+  const CollisionQuery colliding = world.make_query(touching_links, world.full_query().self_pairs());
+  EXPECT_FALSE(certifier.segment_free(p.start, hit));
+  EXPECT_FALSE(certifier.segment_free(p.start, hit, &colliding));
+  // The clear links may still meet something on the way; at the colliding end they do not.
+  forward_kinematics(*p.figure, hit, state);
+  ASSERT_FALSE(world.in_collision(state, clear));
+  EXPECT_EQ(certifier.segment_free(hit, hit, &clear), true);
+  EXPECT_EQ(certifier.segment_free(hit, hit), false);
+}
+
 }  // namespace
 }  // namespace anthroplan
