@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "collision/embree_device.h"
 
 namespace anthroplan {
 
@@ -128,6 +127,18 @@ void point_query(RTCScene scene, const Vec3& p, double max_m, double scene_exten
 }
 
 }  // namespace
+
+/// One Embree device for the process, with a reference for the caller (also ray_caster.cpp's): creating one
+/// costs milliseconds, and every link and body field has a scene of its own. Single-threaded builds
+/// ("threads=1": scenes are small, and the callers' threads do the work). Thread-safe.
+RTCDevice retain_shared_embree_device() {
+  // Created on first use and kept for the process's life (its own reference is never released: scenes
+  // released during static destruction would otherwise outlive it).
+  static const RTCDevice device = rtcNewDevice("threads=1");
+  if (!device) throw std::runtime_error("Embree: cannot create a device");
+  rtcRetainDevice(device);
+  return device;
+}
 
 struct EnvironmentGeometry::Embree {
   RTCDevice device = nullptr;

@@ -5,9 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
-#include "collision/embree_device.h"
 
 namespace anthroplan {
+
+/// The process's one Embree device, with a reference for the caller (environment_geometry.cpp: creating a
+/// device costs milliseconds, and every link and body field has a scene of its own).
+RTCDevice retain_shared_embree_device();
 
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
