@@ -145,25 +145,60 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   TrajectoryCertificate out;
   out.certified = !points.empty();
   out.continuous = true;
-  for (size_t i = 0; i + 1 < points.size() || (points.size() == 1 && i == 0); ++i) {
-    const Eigen::VectorXd& a = points[i];
-    const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
-    const SegmentCertificate s = certifier.segment(a, b);
+  if (points.empty()) return out;
+  // Segments are independent: two threads take alternate ones (where there are two cores and enough
+  // segments), each in order, and skip those past the first collision found so far; the result is then
+  // read off in order, as one thread would have: the first failing segment, and what the ones before it
+  // say.
+  const size_t n = points.size() == 1 ? 1 : points.size() - 1;
+  std::vector<SegmentCertificate> segment(n);
+  std::atomic<size_t> first_failure{n};
+  auto work = [&](size_t from, size_t stride) {
+    for (size_t i = from; i < n && i < first_failure.load(std::memory_order_relaxed); i += stride) {
+      const Eigen::VectorXd& a = points[i];
+      const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
+      segment[i] = certifier.segment(a, b);
+      if (!segment[i].free) {
+        size_t seen = first_failure.load(std::memory_order_relaxed);
+        while (i < seen && !first_failure.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
+        }
+        return;
+      }
+    }
+  };
+  // A second thread pays off once the trajectory holds a few hundred discrete steps (starting one costs
+  // about as much as a few checks).
+  constexpr double kStepsForTwoThreads = 256;
+  double steps = 0;
+  for (size_t i = 0; i + 1 < points.size(); ++i)
+    steps += (points[i + 1] - points[i]).cwiseAbs().maxCoeff() / certifier.discrete_step();
+  const bool two = std::thread::hardware_concurrency() > 1 && n >= 2 && steps >= kStepsForTwoThreads;
+  std::thread helper;
+  if (two) {
+    try {
+      helper = std::thread(work, 1, 2);
+    } catch (const std::system_error&) {  // no thread to be had: this one takes every segment
+    }
+  }
+  work(0, helper.joinable() ? 2 : 1);
+  if (helper.joinable()) helper.join();
+  for (size_t i = 0; i < n; ++i) {
+    const SegmentCertificate& s = segment[i];
     out.continuous = out.continuous && s.continuous;
     out.max_discrete_step = std::max(out.max_discrete_step, s.max_discrete_step);
-    if (!s.free) {
-      out.certified = false;
-      out.continuous = false;
-      out.failed_segment = static_cast<int>(i);
-      out.collision_at = s.collision_at;
-      FigureState state;
-      forward_kinematics(certifier.world().figure(), a + s.collision_at * (b - a), state);
-      std::vector<Contact> contacts;
-      certifier.world().in_collision_exact(state, certifier.query(), &contacts);
-      if (!contacts.empty()) out.contact = certifier.world().describe(contacts.front());
-      return out;
-    }
-    if (points.size() == 1) break;
+    if (s.free) continue;
+    const Eigen::VectorXd& a = points[i];
+    const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
+    out.certified = false;
+    out.continuous = false;
+    out.failed_segment = static_cast<int>(i);
+    out.collision_at = s.collision_at;
+    FigureState state;
+    forward_kinematics(certifier.world().figure(), a + s.collision_at * (b - a), state);
+    std::vector<Contact> contacts;
+    certifier.world().in_collision_exact(state, certifier.query(), &contacts);
+    if (!contacts.empty()) out.contact = certifier.world().describe(contacts.front());
+    return out;
   }
   return out;
 }

@@ -1,6 +1,8 @@
 // The motion bound, clearance by margins, and the path certificate, against the exact backend.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "collision/motion_bound.h"
 #include "collision/path_certificate.h"
 #include "collision_fixtures.h"
@@ -238,6 +240,54 @@ TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
   ASSERT_FALSE(world.in_collision(state, clear));
   EXPECT_EQ(certifier.segment_free(hit, hit, &clear), true);
   EXPECT_EQ(certifier.segment_free(hit, hit), false);
+}
+
+TEST(PathCertifier, ATrajectorysCertificateIsWhatItsSegmentsSayInOrder) {
+  // Long enough for two threads: the first failing segment, and the discrete step and continuity of those
+  // before it, are those of the segments certified one by one in order.
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  Rng rng(6);
+  FigureState state;
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<Eigen::VectorXd> points{p.start};
+    while (points.size() < 24) {  // free points close to the start: short segments, some of them colliding
+      Eigen::VectorXd q = points.back();
+      for (int d = 0; d < q.size(); ++d)
+        q[d] = std::clamp(q[d] + rng.uniform(-0.15, 0.15) * (trial + 1), p.figure->lower(d), p.figure->upper(d));
+      forward_kinematics(*p.figure, q, state);
+      if (!world.in_collision_exact(state, world.full_query())) points.push_back(q);
+    }
+    // Colliding points late in the trajectory (trial 0 keeps it free): the earlier one must be reported,
+    // whichever thread meets which first.
+    for (size_t at : {size_t{17}, size_t{21}}) {
+      if (trial == 0) break;
+      do {
+        points[at] = p.figure->random_configuration(rng);
+        forward_kinematics(*p.figure, points[at], state);
+      } while (!world.in_collision_exact(state, world.full_query()));
+    }
+    const TrajectoryCertificate c = certify_trajectory(certifier, points);
+    int first = -1;
+    double step = 0;
+    bool continuous = true;
+    for (size_t i = 0; i + 1 < points.size(); ++i) {
+      const SegmentCertificate s = certifier.segment(points[i], points[i + 1]);
+      continuous = continuous && s.continuous;
+      step = std::max(step, s.max_discrete_step);
+      if (!s.free) {
+        first = static_cast<int>(i);
+        EXPECT_EQ(c.collision_at, s.collision_at);
+        break;
+      }
+    }
+    EXPECT_EQ(c.failed_segment, first) << "trial " << trial;
+    if (trial > 0) EXPECT_GE(first, 0);
+    EXPECT_EQ(c.certified, first < 0);
+    EXPECT_EQ(c.continuous, first < 0 && continuous);
+    EXPECT_EQ(c.max_discrete_step, step);
+  }
 }
 
 }  // namespace
