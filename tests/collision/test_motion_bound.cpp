@@ -189,18 +189,27 @@ TEST(PathCertifier, SegmentFreeGivesTheCertificatesVerdict) {
   expect_segment_free_agrees(load_problem(test::kData + "/problems/human_clutter.yaml"), 22, 150);
 }
 
+/// A configuration drawn uniformly within the limits until the exact test finds it in collision (with
+/// `contacts`, its colliding pairs).
+Eigen::VectorXd random_colliding(const Problem& p, const CollisionWorld& world, Rng& rng,
+                                 std::vector<Contact>* contacts = nullptr) {
+  FigureState state;
+  Eigen::VectorXd q;
+  do {
+    q = p.figure->random_configuration(rng);
+    forward_kinematics(*p.figure, q, state);
+    if (contacts) contacts->clear();
+  } while (!world.in_collision_exact(state, world.full_query(), contacts));
+  return q;
+}
+
 TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
   const Problem p = test::baxter_problem(test::kMbmEasy, 1);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
   const PathCertifier certifier(world, world.full_query(), 0.01);
   Rng rng(4);
-  FigureState state;
   // A colliding configuration between two free ones.
-  Eigen::VectorXd hit;
-  do {
-    hit = p.figure->random_configuration(rng);
-    forward_kinematics(*p.figure, hit, state);
-  } while (!world.in_collision_exact(state, world.full_query()));
+  const Eigen::VectorXd hit = random_colliding(p, world, rng);
   const TrajectoryCertificate c = certify_trajectory(certifier, {p.start, hit, p.goal});
   EXPECT_FALSE(c.certified);
   EXPECT_EQ(c.failed_segment, 0);
@@ -217,13 +226,8 @@ TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
   const PathCertifier certifier(world, world.full_query(), 0.01);
   Rng rng(5);
   FigureState state;
-  Eigen::VectorXd hit;
   std::vector<Contact> contacts;
-  do {
-    hit = p.figure->random_configuration(rng);
-    forward_kinematics(*p.figure, hit, state);
-    contacts.clear();
-  } while (!world.in_collision_exact(state, world.full_query(), &contacts));
+  const Eigen::VectorXd hit = random_colliding(p, world, rng, &contacts);
   std::vector<char> touching(p.figure->links().size(), 0);
   for (const Contact& c : contacts) {
     touching[c.link_a] = 1;
@@ -263,10 +267,7 @@ TEST(PathCertifier, ATrajectorysCertificateIsWhatItsSegmentsSayInOrder) {
     // whichever thread meets which first.
     for (size_t at : {size_t{17}, size_t{21}}) {
       if (trial == 0) break;
-      do {
-        points[at] = p.figure->random_configuration(rng);
-        forward_kinematics(*p.figure, points[at], state);
-      } while (!world.in_collision_exact(state, world.full_query()));
+      points[at] = random_colliding(p, world, rng);
     }
     const TrajectoryCertificate c = certify_trajectory(certifier, points);
     int first = -1;
@@ -283,7 +284,9 @@ TEST(PathCertifier, ATrajectorysCertificateIsWhatItsSegmentsSayInOrder) {
       }
     }
     EXPECT_EQ(c.failed_segment, first) << "trial " << trial;
-    if (trial > 0) EXPECT_GE(first, 0);
+    if (trial > 0) {
+      EXPECT_GE(first, 0);
+    }
     EXPECT_EQ(c.certified, first < 0);
     EXPECT_EQ(c.continuous, first < 0 && continuous);
     EXPECT_EQ(c.max_discrete_step, step);
