@@ -12,6 +12,24 @@
 
 namespace anthroplan {
 
+namespace {
+
+/// Runs `theirs` on a second thread and `mine` on this one, then joins; where no thread can be started,
+/// runs both here, `theirs` first. For work whose result does not depend on how it is shared.
+template <class Theirs, class Mine>
+void run_beside(Theirs theirs, Mine mine) {
+  std::thread helper;
+  try {
+    helper = std::thread(theirs);
+  } catch (const std::system_error&) {
+    theirs();
+  }
+  mine();
+  if (helper.joinable()) helper.join();
+}
+
+}  // namespace
+
 PathCertifier::PathCertifier(const CollisionWorld& world, const CollisionQuery& query, double discrete_step)
     : world_(world), query_(query), bound_(world), discrete_step_(discrete_step),
       threads_(static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {}
@@ -127,14 +145,7 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   if (threads_ > 1 && rest.size() >= 2 && grid_points >= 2 * kGridPointsPerThread) {
     Pieces first(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2));
     Pieces second(rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2), rest.end());
-    std::thread helper;
-    try {
-      helper = std::thread([&] { work(second, 0, SIZE_MAX); });
-    } catch (const std::system_error&) {  // no thread to be had: this one takes both halves
-      work(second, 0, SIZE_MAX);
-    }
-    work(first, 0, SIZE_MAX);
-    if (helper.joinable()) helper.join();
+    run_beside([&] { work(second, 0, SIZE_MAX); }, [&] { work(first, 0, SIZE_MAX); });
   } else {
     work(rest, 0, SIZE_MAX);
   }
@@ -172,16 +183,10 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   double steps = 0;
   for (size_t i = 0; i + 1 < points.size(); ++i)
     steps += (points[i + 1] - points[i]).cwiseAbs().maxCoeff() / certifier.discrete_step();
-  const bool two = std::thread::hardware_concurrency() > 1 && n >= 2 && steps >= kStepsForTwoThreads;
-  std::thread helper;
-  if (two) {
-    try {
-      helper = std::thread(work, 1, 2);
-    } catch (const std::system_error&) {  // no thread to be had: this one takes every segment
-    }
-  }
-  work(0, helper.joinable() ? 2 : 1);
-  if (helper.joinable()) helper.join();
+  if (std::thread::hardware_concurrency() > 1 && n >= 2 && steps >= kStepsForTwoThreads)
+    run_beside([&] { work(1, 2); }, [&] { work(0, 2); });
+  else
+    work(0, 1);
   for (size_t i = 0; i < n; ++i) {
     const SegmentCertificate& s = segment[i];
     out.continuous = out.continuous && s.continuous;

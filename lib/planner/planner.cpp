@@ -504,9 +504,10 @@ class Planner {
       }
       // What a cell checks beyond its own query (at a slice's t, what the slice left), split into the part
       // every guess poses alike (its verdict remembered per cell) and the part the guess moves.
-      const QuerySplit alike_rest = lookahead && by_parts ? split_by_dofs(rest, guessed_dofs(k)) : QuerySplit{};
+      const std::vector<int> guessed = lookahead && by_parts ? guessed_dofs(k) : std::vector<int>{};
+      const QuerySplit alike_rest = lookahead && by_parts ? split_by_dofs(rest, guessed) : QuerySplit{};
       const QuerySplit alike_slice =
-          lookahead && by_parts && !slice_t.empty() ? split_by_dofs(split.moved, guessed_dofs(k)) : QuerySplit{};
+          lookahead && by_parts && !slice_t.empty() ? split_by_dofs(split.moved, guessed) : QuerySplit{};
       std::vector<uint8_t>& alike_verdict = alike_verdicts[k];
       if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 
 #include "collision/motion_bound.h"
 #include "collision/path_certificate.h"
@@ -132,10 +133,19 @@ TEST(ClearBy, ProvenBoxesAreFreeForTheHumanInTheClutteredRoom) {
   expect_clear_by_is_sound(world, 5, 1500, 0.05, 0.8, p.start);
 }
 
+/// A problem, its collision world and a certifier of the whole query at a 0.01 step.
+struct CertifiedWorld {
+  explicit CertifiedWorld(Problem problem)
+      : p(std::move(problem)), world(*p.figure, p.scene.environment, p.scene.allowed),
+        certifier(world, world.full_query(), 0.01) {}
+  Problem p;
+  CollisionWorld world;
+  PathCertifier certifier;
+};
+
 TEST(PathCertifier, CertifiedSegmentsAreFreeAtFineStepsAndCollisionsAreExact) {
-  const Problem p = test::baxter_problem(test::kMbmEasy, 2);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  const PathCertifier certifier(world, world.full_query(), 0.01);
+  const CertifiedWorld setup(test::baxter_problem(test::kMbmEasy, 2));
+  const auto& [p, world, certifier] = setup;
   Rng rng(9);
   FigureState state;
   int free_segments = 0, colliding = 0, continuous = 0;
@@ -204,9 +214,8 @@ Eigen::VectorXd random_colliding(const Problem& p, const CollisionWorld& world, 
 }
 
 TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
-  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  const PathCertifier certifier(world, world.full_query(), 0.01);
+  const CertifiedWorld setup(test::baxter_problem(test::kMbmEasy, 1));
+  const auto& [p, world, certifier] = setup;
   Rng rng(4);
   // A colliding configuration between two free ones.
   const Eigen::VectorXd hit = random_colliding(p, world, rng);
@@ -221,9 +230,8 @@ TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
 TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
   // A segment into a collision: free for a query of links that stay clear, not for the full one, and for a
   // query of the colliding links exactly as for the full one.
-  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  const PathCertifier certifier(world, world.full_query(), 0.01);
+  const CertifiedWorld setup(test::baxter_problem(test::kMbmEasy, 1));
+  const auto& [p, world, certifier] = setup;
   Rng rng(5);
   FigureState state;
   std::vector<Contact> contacts;
@@ -249,9 +257,8 @@ TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
 TEST(PathCertifier, ATrajectorysCertificateIsWhatItsSegmentsSayInOrder) {
   // Long enough for two threads: the first failing segment, and the discrete step and continuity of those
   // before it, are those of the segments certified one by one in order.
-  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  const PathCertifier certifier(world, world.full_query(), 0.01);
+  const CertifiedWorld setup(test::baxter_problem(test::kMbmEasy, 1));
+  const auto& [p, world, certifier] = setup;
   Rng rng(6);
   FigureState state;
   for (int trial = 0; trial < 3; ++trial) {
