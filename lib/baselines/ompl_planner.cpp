@@ -155,6 +155,13 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   throw std::invalid_argument("unknown OMPL planner '" + name + "' (expected one of " + known + ")");
 }
 
+/// OMPL draws every RNG's seed from one process-wide generator: it is seeded once, by the first OMPL call of
+/// the process (planner or simplifier), so that a process's OMPL runs repeat for a seed.
+void seed_ompl_once(uint64_t seed) {
+  static std::once_flag seeded;
+  std::call_once(seeded, [&] { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); });
+}
+
 }  // namespace
 
 const std::vector<std::string>& ompl_planner_names() {
@@ -168,10 +175,7 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
   const Figure& f = *problem.figure;
   PlanResult r;
   r.planner = "ompl:" + settings.planner;
-  static std::once_flag seeded;
-  std::call_once(seeded, [&] {
-    ompl::RNG::setSeed(settings.seed);
-  });
+  seed_ompl_once(settings.seed);
   r.status = endpoint_status(problem, world);
   if (r.status != "no_path") {
     r.time_total_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -231,8 +235,9 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
 }
 
 SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
-                                   double point_step) {
+                                   double point_step, uint64_t seed) {
   const auto t0 = Clock::now();
+  seed_ompl_once(seed);
   const int n = certifier.world().figure().dof_count();
   // Motion checks at the certificate's step (a fraction of the extent), so that its shortcuts can pass it.
   double extent = 0;
@@ -254,7 +259,13 @@ SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::ve
   pts.front() = trajectory.front();
   pts.back() = trajectory.back();
   SmoothingResult out;
-  out.trajectory = resample_path(pts, point_step);
+  // OMPL's repair step (random states near an invalid one) can lengthen a path: such a path is not kept.
+  if (path_length(pts) > path_length(trajectory)) {
+    out.trajectory = trajectory;
+    out.nlopt_result = "longer_than_input";
+  } else {
+    out.trajectory = resample_path(pts, point_step);
+  }
   out.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }

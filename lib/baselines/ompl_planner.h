@@ -22,7 +22,7 @@ const std::vector<std::string>& ompl_planner_names();
 struct OmplSettings {
   std::string planner = "RRTConnect";  ///< one of ompl_planner_names()
   double time_limit_s = 10.0;          ///< anytime planners (RRTstar) use all of it; others stop at a solution
-  uint64_t seed = 1;                   ///< OMPL's global seed: set once per process (the first plan sets it)
+  uint64_t seed = 1;                   ///< OMPL's global seed: set once per process (the first OMPL call sets it)
   double certify_step = 0.01;          ///< the certificate's discrete fallback step (rad, or m)
   /// OMPL's discrete motion check during the search, as a fraction of the space's extent (MoveIt's default
   /// longest_valid_segment_fraction).
@@ -39,8 +39,10 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
 
 /// OMPL's PathSimplifier (simplifyMax: shortcuts, B-spline smoothing, vertex collapsing) on a certified
 /// trajectory, as the baseline for anthroplan's smoothing; the output is resampled at `point_step`. For
-/// apply_smoother (smoothing/smooth_plan.h).
+/// apply_smoother (smoothing/smooth_plan.h). `seed` is OMPL's global seed, as OmplSettings::seed. Where OMPL
+/// returns a longer path than its input (its repair step can), the input is returned and `nlopt_result` (the
+/// record's optimizer_stop) says "longer_than_input".
 SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
-                                   double point_step);
+                                   double point_step, uint64_t seed);
 
 }  // namespace anthroplan

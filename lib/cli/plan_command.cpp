@@ -199,7 +199,7 @@ int plan_command(const std::vector<std::string>& args) {
     if (ompl_simplifier)
       apply_smoother(world, settings.certify_step, "ompl:PathSimplifier",
                      [&](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) {
-                       return simplify_with_ompl(c, t, settings.playback_step);
+                       return simplify_with_ompl(c, t, settings.playback_step, settings.seed);
                      },
                      result);
     else

@@ -208,6 +208,12 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   return out;
 }
 
+double path_length(const std::vector<Eigen::VectorXd>& path) {
+  double length = 0;
+  for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
 std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean) {
   if (path.empty()) return {};
   std::vector<Eigen::VectorXd> out{path.front()};

@@ -66,6 +66,10 @@ struct TrajectoryCertificate {
 /// first collision.
 TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points);
 
+/// The joint-space length of a path of straight segments: the sum of the Euclidean norms of its steps (rad,
+/// translations in m).
+double path_length(const std::vector<Eigen::VectorXd>& path);
+
 /// The same straight segments split into equal pieces no longer than `step`: in every joint (max norm), or
 /// with `euclidean`, in the joint-space norm. The motion is unchanged, so a certified path stays certified.
 std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean = false);

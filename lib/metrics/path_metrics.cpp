@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/path_certificate.h"
+
 namespace anthroplan {
 
 namespace {
@@ -56,8 +58,8 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
     const double c = world.clearance(state, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
     m.min_clearance_m = std::min(m.min_clearance_m, c);
     clearance_sum += c;
-    if (i > 0) m.length_rad += (trajectory[i] - trajectory[i - 1]).norm();
   }
+  m.length_rad = path_length(trajectory);
   m.mean_clearance_m = n ? clearance_sum / n : 0.0;
   const std::vector<double> time = timestamps_at_velocity_limits(f, trajectory);
   m.duration_s = n ? time.back() : 0.0;

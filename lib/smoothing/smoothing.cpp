@@ -80,9 +80,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   Path path = trajectory;
   out.shortcuts = shortcut_path(certifier, path, s.shortcut_tries, rng, s.safety_distance_m);
   if (s.partial_shortcut_tries > 0 && path.size() > 2) {
-    double length = 0;
-    for (size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
-    path = resample_path(path, length / std::max(2, s.partial_points), true);
+    path = resample_path(path, path_length(path) / std::max(2, s.partial_points), true);
     out.partial_shortcuts = partial_shortcut_path(certifier, path, s.partial_shortcut_tries, s.partial_window,
                                                   s.safety_distance_m, rng);
     drop_collinear_points(path);
@@ -91,8 +89,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   if (s.method == SmoothingSettings::Method::shortcut) return finish(path);
 
   // Waypoints: the shortcut path with its segments split to about `waypoints` pieces in all.
-  double total = 0;
-  for (size_t i = 1; i < path.size(); ++i) total += (path[i] - path[i - 1]).norm();
+  const double total = path_length(path);
   if (!(total > 0)) return finish(path);
   WaypointProblem wp;
   wp.certifier = &certifier;

@@ -75,7 +75,7 @@ TEST(OmplPathSimplifier, EitherACertifiedSimplerPathOrTheRejectionIsRecorded) {
     ASSERT_EQ(r.status, "solved");
     const std::vector<Eigen::VectorXd> raw = r.trajectory;
     apply_smoother(world, 0.01, "ompl:PathSimplifier",
-                   [](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) { return simplify_with_ompl(c, t, 0.05); },
+                   [](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) { return simplify_with_ompl(c, t, 0.05, 1); },
                    r);
     ASSERT_EQ(r.smoothing.rfind("ompl:PathSimplifier", 0), 0u);
     const PathCertifier certifier(world, world.full_query(), 0.01);

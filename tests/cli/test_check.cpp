@@ -115,18 +115,25 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
 
 TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {
   test::TempDir dir;
-  std::string records[2];
-  for (int k = 0; k < 2; ++k) {
-    const std::string out = dir.path() + "/ompl" + std::to_string(k) + ".json";
-    const CommandRun run = run_anthroplan("plan " + test::kData + "/problems/human_simple.yaml -o " + out +
-                                              " --planner ompl:RRTConnect --seed 7 --smooth none --quiet", test::kData);
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    std::ifstream in(out);
-    records[k].assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_NE(records[k].find("\"planner\":\"ompl:RRTConnect\""), std::string::npos);
+  // OMPL's planner, and OMPL's simplifier on our planner's path (on box_reach its result depends on the seed;
+  // seed 8's is certified and kept): each run twice, each run its own process.
+  for (const std::string options : {"--planner ompl:RRTConnect --seed 7 --smooth none", "--seed 8 --smooth ompl"}) {
+    SCOPED_TRACE(options);
+    std::string records[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::string out = dir.path() + "/ompl" + std::to_string(k) + ".json";
+      const CommandRun run = run_anthroplan("plan " + test::kData + "/problems/box_reach.yaml -o " + out + " " +
+                                                options + " --quiet", test::kData);
+      EXPECT_EQ(run.exit_code, 0) << run.err;
+      std::ifstream in(out);
+      records[k].assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+    EXPECT_NE(records[0].find(options.find("--planner") == 0 ? "\"planner\":\"ompl:RRTConnect\""
+                                                               : "\"method\":\"ompl:PathSimplifier\""),
+              std::string::npos);
+    const auto points = [](const std::string& r) { return r.substr(r.find("\"joint_trajectory\"")); };
+    EXPECT_EQ(points(records[0]), points(records[1]));
   }
-  const auto points = [](const std::string& r) { return r.substr(r.find("\"joint_trajectory\"")); };
-  EXPECT_EQ(points(records[0]), points(records[1]));
   EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/human_simple.yaml -o " + dir.path() + "/x.json --planner ompl:Magic",
                            test::kData).exit_code, 2);
 }
