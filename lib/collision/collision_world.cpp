@@ -669,7 +669,7 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
   for (auto [a, b] : query.self_pairs_) {
     const LinkGeometry &ga = links_[a], &gb = links_[b];
     if (ga.empty() || gb.empty()) continue;
-    const double m = margin_m[a] + margin_m[b];
+    const double m = margins.pair_m(a, b);
     if (m == 0.0) {
       if (link_pair_conservative(state, a, b)) continue;
       if (link_pair_certain(state, a, b) || link_pair_certain(state, b, a) || link_pair_exact(state, a, b)) return false;

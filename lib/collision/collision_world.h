@@ -10,6 +10,7 @@
 ///    or, for convex shapes, a proven overlap of the hulls (a collision); and the exact CGAL test only where
 ///    those could not decide. It never says free where the exact test says collision, and the fallback
 ///    makes it agree with the exact test everywhere (but for overlaps thinner than 1 nm).
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <string>
@@ -58,6 +59,20 @@ struct Contact {
 /// world's z axis (vertical_m <= any_m). Metres.
 struct LinkMargins {
   std::vector<double> any_m, vertical_m;
+  /// How far the points of links a and b may move relative to each other (m): the joints above both move
+  /// them alike, so only the joints below their common ancestor count. At most any_m[a] + any_m[b].
+  double pair_m(int a, int b) const {
+    if (!chain_offset) return any_m[a] + any_m[b];
+    const size_t shared = (*chain_shared)[static_cast<size_t>(a) * any_m.size() + static_cast<size_t>(b)];
+    return std::min(any_m[a] + any_m[b],
+                    below_m[(*chain_offset)[a] + shared] + below_m[(*chain_offset)[b] + shared]);
+  }
+  /// Set by MotionBound::link_margins: per link, over the moving joints of its chain (root first), the motion
+  /// its joints from the k-th on give it, at below_m[chain_offset[link] + k]; and per link pair (a * links +
+  /// b) how many leading joints of their chains they share. Without them pair_m is any_m[a] + any_m[b].
+  std::vector<double> below_m;
+  const std::vector<size_t>* chain_offset = nullptr;
+  const std::vector<uint8_t>* chain_shared = nullptr;
 };
 
 /// An interval (m) that holds the exact distance.

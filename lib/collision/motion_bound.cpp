@@ -27,8 +27,14 @@ MotionBound::MotionBound(const CollisionWorld& world) {
   auto travel = [&](const Joint& J) {
     return J.type == JointType::prismatic ? std::max(std::abs(J.lower), std::abs(J.upper)) : 0.0;
   };
-  for (size_t l = 0; l < figure.links().size(); ++l) {
-    if (!world.has_geometry(static_cast<int>(l))) continue;
+  const size_t links = figure.links().size();
+  chain_offset_.assign(1, 0);
+  for (size_t l = 0; l < links; ++l) {
+    if (!world.has_geometry(static_cast<int>(l))) {
+      chain_offset_.push_back(chain_.size());
+      continue;
+    }
+    const size_t first = chain_.size();
     const Sphere& bound_B = world.link_bound(static_cast<int>(l));
     // Body frames are joint frames after their joint's motion: a revolute joint's origin is its child
     // body's origin; a prismatic joint's origin is up to its travel away from it.
@@ -49,12 +55,29 @@ MotionBound::MotionBound(const CollisionWorld& world) {
         const double c = scale * (J.type == JointType::prismatic ? 1.0 : reach);
         c_(static_cast<Eigen::Index>(l), dof) += c;
         if (!horizontal[j]) cz_(static_cast<Eigen::Index>(l), dof) += c;
+        chain_.push_back({j, dof, c});
       }
       // Up to the parent body's origin (the parent's joint origin, within that joint's travel).
       reach += J.X_PJ.translation().norm();
       body = J.parent_body;
     }
+    std::reverse(chain_.begin() + static_cast<std::ptrdiff_t>(first), chain_.end());  // root first
+    chain_offset_.push_back(chain_.size());
   }
+  // A link's suffix sums take one more entry than its terms (the last is 0).
+  below_offset_.resize(links);
+  for (size_t l = 0; l < links; ++l) below_offset_[l] = chain_offset_[l] + l;
+  // The joints above both links of a pair are the leading terms their chains share (a tree: the chain from
+  // the root to their common ancestor).
+  chain_shared_.assign(links * links, 0);
+  for (size_t a = 0; a < links; ++a)
+    for (size_t b = 0; b < links; ++b) {
+      size_t k = 0;
+      while (chain_offset_[a] + k < chain_offset_[a + 1] && chain_offset_[b] + k < chain_offset_[b + 1] &&
+             chain_[chain_offset_[a] + k].joint == chain_[chain_offset_[b] + k].joint)
+        ++k;
+      chain_shared_[a * links + b] = static_cast<uint8_t>(std::min<size_t>(k, 255));
+    }
 }
 
 void MotionBound::link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margins) const {
@@ -62,6 +85,21 @@ void MotionBound::link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margi
   margins.vertical_m.resize(static_cast<size_t>(c_.rows()));
   Eigen::Map<Eigen::VectorXd>(margins.any_m.data(), c_.rows()).noalias() = c_ * abs_dq;
   Eigen::Map<Eigen::VectorXd>(margins.vertical_m.data(), c_.rows()).noalias() = cz_ * abs_dq;
+  // Suffix sums of each chain's terms, deepest joint first (sums of non-negative terms: no cancellation).
+  const size_t links = below_offset_.size();
+  margins.below_m.resize(chain_.size() + links);
+  for (size_t l = 0; l < links; ++l) {
+    double below = 0.0;
+    const size_t n = chain_offset_[l + 1] - chain_offset_[l];
+    margins.below_m[below_offset_[l] + n] = 0.0;
+    for (size_t k = n; k-- > 0;) {
+      const ChainTerm& t = chain_[chain_offset_[l] + k];
+      below += t.c * abs_dq[t.dof];
+      margins.below_m[below_offset_[l] + k] = below;
+    }
+  }
+  margins.chain_offset = &below_offset_;
+  margins.chain_shared = &chain_shared_;
 }
 
 }  // namespace anthroplan

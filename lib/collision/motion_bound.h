@@ -21,7 +21,9 @@ class MotionBound {
 
   /// Per link, the largest displacement (m) of any point of it for joint changes |dq| (per DOF, absolute
   /// values), in any direction and along the world's vertical (base translations along x and y and the
-  /// base yaw move nothing vertically). Links without geometry get 0. @pre abs_dq.size() == dof_count.
+  /// base yaw move nothing vertically); and per link pair, their largest displacement relative to each other
+  /// (LinkMargins::pair_m: the bound above, counting only the joints below their common ancestor, measured
+  /// in its frame). Links without geometry get 0. @pre abs_dq.size() == dof_count.
   void link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margins) const;
 
   /// The coefficient matrices: rows links, columns DOFs.
@@ -30,6 +32,17 @@ class MotionBound {
 
  private:
   Eigen::MatrixXd c_, cz_;
+  /// Per link, its moving joints' terms of c_ (the DOF and the coefficient), root first, concatenated:
+  /// link l's from chain_offset_[l] to chain_offset_[l + 1]. chain_shared_[a * links + b]: how many leading
+  /// terms links a and b share (the joints above both).
+  struct ChainTerm {
+    int joint, dof;
+    double c;
+  };
+  std::vector<ChainTerm> chain_;
+  std::vector<size_t> chain_offset_;  ///< links + 1 entries
+  std::vector<size_t> below_offset_;  ///< where link l's suffix sums start in LinkMargins::below_m
+  std::vector<uint8_t> chain_shared_;
 };
 
 }  // namespace anthroplan

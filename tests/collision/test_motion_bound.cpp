@@ -65,6 +65,68 @@ TEST(MotionBound, NoPointMovesFartherThanItsMarginAlongRandomSegments) {
   }
 }
 
+TEST(MotionBound, NoPairOfPointsOnTwoLinksComesNearerThanTheirPairMarginAllows) {
+  // clear_by grows one link's spheres by pair_m against the other link: sound when the distance between a
+  // point of one and a point of the other changes by at most pair_m along the segment.
+  for (const auto& [name, base] : {std::pair{"human", BaseSpec::Type::planar_z}, std::pair{"bomb_robot", BaseSpec::Type::planar}}) {
+    SCOPED_TRACE(name);
+    const auto figure = our_figure(name, base);
+    const CollisionWorld world(*figure, Environment{});
+    const MotionBound bound(world);
+    const int links = static_cast<int>(figure->links().size());
+    Rng rng(11);
+    FigureState sa, ss;
+    LinkMargins margins;
+    int checked = 0, tighter = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      const Eigen::VectorXd a = figure->random_configuration(rng);
+      Eigen::VectorXd b = figure->random_configuration(rng);
+      b = a + (trial % 2 ? 0.05 : 1.0) * (b - a);
+      bound.link_margins((b - a).cwiseAbs(), margins);
+      forward_kinematics(*figure, a, sa);
+      std::vector<std::vector<Vec3>> pa(links);
+      for (int l = 0; l < links; ++l) pa[l] = link_points(*figure, sa, l);
+      for (int k = 1; k <= 4; ++k) {
+        forward_kinematics(*figure, a + (b - a) * (k / 4.0), ss);
+        for (int la = 0; la < links; ++la) {
+          const auto pa_s = link_points(*figure, ss, la);
+          for (int lb = la + 1; lb < links; ++lb) {
+            if (pa[la].empty() || pa[lb].empty()) continue;
+            const double m = margins.pair_m(la, lb);
+            ASSERT_LE(m, margins.any_m[la] + margins.any_m[lb]);
+            if (k == 1 && m < margins.any_m[la] + margins.any_m[lb] - 1e-9) ++tighter;
+            const auto pb_s = link_points(*figure, ss, lb);
+            // A few vertices of each: every pair of them keeps its distance within m.
+            for (size_t u = 0; u < pa[la].size(); u += 1 + pa[la].size() / 4)
+              for (size_t v = 0; v < pa[lb].size(); v += 1 + pa[lb].size() / 4, ++checked)
+                ASSERT_LE(std::abs((pa_s[u] - pb_s[v]).norm() - (pa[la][u] - pa[lb][v]).norm()), m + 1e-12)
+                    << figure->links()[la].name << " - " << figure->links()[lb].name;
+          }
+        }
+      }
+    }
+    EXPECT_GT(checked, 100000);
+    EXPECT_GT(tighter, 1000);  // the joints above both links count for nothing
+  }
+}
+
+TEST(MotionBound, TheBaseAloneMovesNoLinkRelativeToAnother) {
+  const auto figure = our_figure("bomb_robot", BaseSpec::Type::planar);
+  const CollisionWorld world(*figure, Environment{});
+  const MotionBound bound(world);
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(figure->dof_count());
+  for (const char* dof : {"base_x", "base_y", "base_yaw"}) dq[figure->find_dof(dof)] = 0.3;
+  LinkMargins margins;
+  bound.link_margins(dq, margins);
+  const int links = static_cast<int>(figure->links().size());
+  for (int a = 0; a < links; ++a)
+    for (int b = 0; b < links; ++b) {
+      if (!world.has_geometry(a) || !world.has_geometry(b)) continue;
+      EXPECT_GT(margins.any_m[a], 0.29);
+      EXPECT_EQ(margins.pair_m(a, b), 0.0) << figure->links()[a].name << " - " << figure->links()[b].name;
+    }
+}
+
 TEST(MotionBound, BaseTranslationsAndYawMoveNothingVertically) {
   const auto figure = our_figure("bomb_robot", BaseSpec::Type::planar);
   const CollisionWorld world(*figure, Environment{});
