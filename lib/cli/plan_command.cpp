@@ -44,6 +44,8 @@ const char* kHelp =
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
+    "  --direct-first on|off      first offer the straight start-goal motion to the certificate; when it\n"
+    "                             passes, no group is searched (default on; off: the paper's groups alone)\n"
     "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints;\n"
     "                             ompl: OMPL's PathSimplifier (the baseline)\n"
     "  --smoothing-algorithm A    gradient (default: CCSAQ, analytic gradients) or derivative_free (COBYLA)\n"
@@ -129,6 +131,7 @@ int plan_command(const std::vector<std::string>& args) {
       }
       else if (a == "--repair") settings.repair = on_off(a, value());
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
+      else if (a == "--direct-first") settings.direct_first = on_off(a, value());
       else if (a == "--backtracks") settings.backtrack_budget = option_int(a, value());
       else if (a == "--certify-step") {
         settings.certify_step = option_double(a, value());

@@ -70,6 +70,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("lookahead_budget").value(settings.lookahead_cell_fraction);
   j.key("repair").value(settings.repair);
   j.key("block_classification").value(settings.block_classification);
+  j.key("direct_first").value(settings.direct_first);
   j.key("playback_step").value(settings.playback_step);
   j.key("certify_step").value(settings.certify_step);
   j.key("time_limit_s").value(settings.time_limit_s);
@@ -99,6 +100,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("cells").value(r.cells);
   j.key("regions").value(r.regions);
   j.key("backtracks").value(r.backtracks);
+  j.key("direct").value(r.direct);  // beyond FORMATS.md: the straight start-goal motion was the plan
   j.end_object();
   j.key("metrics").begin_object();
   const bool solved = r.status == "solved";

@@ -93,6 +93,12 @@ class Planner {
       return r;
     }
     check_ungrouped_joints();
+    if (settings_.direct_first && certify_direct(r)) {
+      r.time_total_s = seconds_since(t0);
+      r.metrics = measure_path(world_, r.trajectory);
+      r.collision_checks = world_.checks();
+      return r;
+    }
     assumed_failures_.clear();
     // Certification failures re-plan with more clearance, then with finer grids (cell centres are what the
     // groups test; finer cells leave less between them), at most three times.
@@ -751,6 +757,33 @@ class Planner {
     for (double t : ts) r.trajectory.push_back(at(t));
     r.trajectory.front() = problem_.start;
     r.trajectory.back() = problem_.goal;
+  }
+
+  /// The straight start-goal motion, resampled at the playback step, as the plan when its certificate
+  /// passes. A breadth-first check of the whole segment comes first: it refutes a colliding line in a few
+  /// checks. The time counts as certification.
+  bool certify_direct(PlanResult& r) const {
+    const auto tc = Clock::now();
+    const PathCertifier certifier(world_, world_.full_query(), settings_.certify_step);
+    bool certified = false;
+    if (certifier.segment_free(problem_.start, problem_.goal)) {
+      std::vector<Eigen::VectorXd> line = resample_path({problem_.start, problem_.goal}, settings_.playback_step);
+      const TrajectoryCertificate c = certify_trajectory(certifier, line);
+      if (c.certified) {
+        certified = true;
+        r.status = "solved";
+        r.direct = true;
+        r.trajectory = std::move(line);
+        r.certified = true;
+        r.certified_continuous = c.continuous;
+        r.certified_max_step = c.max_discrete_step;
+      }
+    }
+    r.time_certify_s += seconds_since(tc);
+    if (settings_.progress)
+      settings_.progress(certified ? "the straight motion from start to goal is certified: no group searched"
+                                   : "the straight motion from start to goal collides: planning by groups");
+    return certified;
   }
 
   /// Certifies the trajectory (path_certificate.h: the motion bound, with checks at certify_step where it

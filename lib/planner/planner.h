@@ -56,6 +56,10 @@ struct PlannerSettings {
   /// motion, and the certificate's local repair (local_repair.h) fixes the collisions of the whole-body
   /// trajectory; without it such a problem is unsolved.
   bool repair = true;
+  /// Beyond the paper: before any group is searched, the straight joint-space motion from start to goal is
+  /// offered to the certificate; when it passes, it is the plan (no grid is built). Off: the groups always
+  /// plan (the paper's algorithm alone).
+  bool direct_first = true;
   /// Classify blocks of cells at once where the motion bound proves them free (same map, maybe faster).
   bool block_classification = true;
   double playback_step = 0.05;       ///< largest joint change (rad, or m for base translations) between points
@@ -90,6 +94,7 @@ struct PlanResult {
   bool certified_continuous = false;  ///< every segment proven by the motion bound (no discrete fallback)
   double certified_max_step = 0.0;    ///< largest step checked discretely; 0 when continuous
   int repairs = 0;                    ///< segments replaced by local repair after a failed certificate
+  bool direct = false;                ///< the straight start-goal motion was certified (direct_first): no groups
   double time_total_s = 0, time_cspace_s = 0, time_search_s = 0, time_certify_s = 0;  ///< cspace: eager classification
   uint64_t collision_checks = 0;
   int64_t cells = 0;

@@ -436,6 +436,38 @@ TEST(Planner, ATemporalParameterNeverBacksUpWhereTheNontemporalOneDoes) {
   EXPECT_EQ(groups_backing_up(temporal), 0);
 }
 
+TEST(Planner, AFreeStraightMotionIsThePlanAndOtherwiseTheGroupsPlanAsWithoutTheOffer) {
+  // human_simple: the straight start-goal motion is free; it is the plan, certified, no group searched.
+  const Problem simple = load_problem(test::kData + "/problems/human_simple.yaml");
+  PlannerSettings s;
+  const PlanResult direct = plan(simple, s);
+  ASSERT_EQ(direct.status, "solved");
+  EXPECT_TRUE(direct.direct);
+  EXPECT_TRUE(direct.certified);
+  EXPECT_TRUE(direct.groups.empty());
+  EXPECT_EQ(direct.cells, 0);
+  EXPECT_EQ(direct.trajectory.front(), simple.start);
+  EXPECT_EQ(direct.trajectory.back(), simple.goal);
+  const Eigen::VectorXd line = simple.goal - simple.start;
+  for (size_t i = 1; i < direct.trajectory.size(); ++i) {
+    EXPECT_LE((direct.trajectory[i] - direct.trajectory[i - 1]).cwiseAbs().maxCoeff(), s.playback_step + 1e-12);
+    const Eigen::VectorXd off = direct.trajectory[i] - simple.start;
+    EXPECT_LE((off - off.dot(line) / line.squaredNorm() * line).norm(), 1e-12);  // on the line
+  }
+  s.direct_first = false;  // the paper's groups alone
+  const PlanResult groups = plan(simple, s);
+  ASSERT_EQ(groups.status, "solved");
+  EXPECT_FALSE(groups.direct);
+  EXPECT_GE(groups.groups.size(), 10u);
+  // human_clutter: the straight motion collides; the groups' plan is the one made without the offer.
+  const Problem clutter = load_problem(test::kData + "/problems/human_clutter.yaml");
+  const PlanResult offered = plan(clutter, PlannerSettings{});
+  const PlanResult not_offered = plan(clutter, s);
+  ASSERT_EQ(offered.status, "solved");
+  EXPECT_FALSE(offered.direct);
+  EXPECT_EQ(offered.trajectory, not_offered.trajectory);
+}
+
 TEST(Planner, StartInCollisionIsAResultNotAnError) {
   Problem p = load_problem(test::kData + "/problems/human_simple.yaml");
   p.start[p.figure->find_dof("base_x")] = 0.8;  // inside the table

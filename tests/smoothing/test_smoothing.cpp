@@ -125,18 +125,18 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
     }
     EXPECT_LE((a.trajectory.front() - p.problem.start).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LE((a.trajectory.back() - p.problem.goal).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT(a.metrics.smoothness, a.raw_metrics.smoothness);
-    EXPECT_LT(a.metrics.length_rad, a.raw_metrics.length_rad);
+    if (p.result.direct) {  // the plan is the straight line already (human_simple): nothing to gain or lose
+      EXPECT_NEAR(a.metrics.length_rad, a.raw_metrics.length_rad, 1e-9);
+      EXPECT_LE(a.metrics.smoothness, 1e-20);
+    } else {
+      EXPECT_LT(a.metrics.smoothness, a.raw_metrics.smoothness);
+      EXPECT_LT(a.metrics.length_rad, a.raw_metrics.length_rad);
+    }
     EXPECT_GE(a.metrics.min_clearance_m, std::min(s.safety_distance_m, a.raw_metrics.min_clearance_m) - 1.5e-3);
   }
   EXPECT_GE(problems, 8);
 }
 
-double path_length(const std::vector<Eigen::VectorXd>& p) {
-  double l = 0;
-  for (size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
-  return l;
-}
 
 TEST(PartialShortcuts, ShortenOneJointAtATimeKeepTheEndsAndTheCertificate) {
   const Planned planned("box_reach");
