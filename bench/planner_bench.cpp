@@ -1,9 +1,13 @@
 // Plan time for every shipped problem and Cspace cells classified per second (make bench). Each problem is
 // planned with the default settings (regions, eager, 32 cells per axis), with lazy cell search, and, side by
-// side in the same run, with OMPL's RRTConnect (same collision world and certificate; 10 s limit).
+// side in the same run, with OMPL's RRTConnect (same collision world and certificate; 10 s limit). Every run
+// gets a fresh collision world, built before the clock starts (its distance fields fill in on first use,
+// during the run, alike for every planner); the time is the planner call: planning, certificate and the
+// path's metrics.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <memory>
 
 #include "baselines/ompl_planner.h"
 #include "planner/planner.h"
@@ -20,8 +24,12 @@ void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
   }
   double cells = 0, cspace_s = 0;
   bool solved = true;
+  std::unique_ptr<CollisionWorld> world;
   for (auto _ : st) {
-    const PlanResult r = plan(problem, settings);
+    st.PauseTiming();  // the last run's world is freed, and this run's built, off the clock
+    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
+    st.ResumeTiming();
+    const PlanResult r = plan(problem, settings, *world);
     cells += static_cast<double>(r.cells);
     cspace_s += r.time_cspace_s + r.time_search_s;
     solved = solved && r.status == "solved" && r.certified;
@@ -33,12 +41,15 @@ void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
 
 void plan_problem_ompl(benchmark::State& st, const std::string& path, const std::string& planner) {
   const Problem problem = load_problem(path);
-  const CollisionWorld world(*problem.figure, problem.scene.environment, problem.scene.allowed);
   OmplSettings settings;
   settings.planner = planner;
   int solved = 0, runs = 0;
+  std::unique_ptr<CollisionWorld> world;
   for (auto _ : st) {
-    const PlanResult r = plan_with_ompl(problem, settings, world);
+    st.PauseTiming();  // the last run's world is freed, and this run's built, off the clock
+    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
+    st.ResumeTiming();
+    const PlanResult r = plan_with_ompl(problem, settings, *world);
     solved += r.status == "solved" && r.certified;
     ++runs;
   }
