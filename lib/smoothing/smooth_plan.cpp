@@ -16,6 +16,11 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   r.smoothing_evaluations = s.evaluations;
   r.smoothing_reverted = s.reverted_segments;
   r.smoothing_stop = s.nlopt_result;
+  if (s.trajectory == r.trajectory) {  // returned as it was: its certificate and its metrics stand
+    r.time_total_s += s.time_s;
+    r.raw_metrics = r.metrics;
+    return;
+  }
   const auto tc = std::chrono::steady_clock::now();
   const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
   const double certify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();

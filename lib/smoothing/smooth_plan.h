@@ -14,6 +14,7 @@ using Smoother = std::function<SmoothingResult(const PathCertifier&, const std::
 
 /// Runs `smoother` on a solved, certified result, certifies its output again, and records it under `name`
 /// with the metrics before and after; an output that fails the certificate is rejected (the record says so).
+/// An output identical to its input keeps the input's certificate and metrics.
 void apply_smoother(const CollisionWorld& world, double certify_step, const std::string& name, const Smoother& smoother,
                     PlanResult& r);
 

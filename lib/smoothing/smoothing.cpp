@@ -72,7 +72,11 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
-  if (s.method == SmoothingSettings::Method::none || trajectory.size() < 3) {
+  Path ends = trajectory;
+  drop_collinear_points(ends);
+  // A straight path (every point on the segment from its start to its end, in order) is as short and as
+  // smooth as a path can be: it is returned as it is.
+  if (s.method == SmoothingSettings::Method::none || trajectory.size() < 3 || ends.size() == 2) {
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   }

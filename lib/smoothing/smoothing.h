@@ -42,6 +42,7 @@ struct SmoothingResult {
 };
 
 /// Smooths `trajectory` (certified by `certifier`, first and last points fixed), within the figure's joint limits.
+/// A straight trajectory (its points in order on the segment from its first to its last) is returned as it is.
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
                                   const SmoothingSettings& settings);
 

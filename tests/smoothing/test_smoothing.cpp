@@ -125,9 +125,10 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
     }
     EXPECT_LE((a.trajectory.front() - p.problem.start).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LE((a.trajectory.back() - p.problem.goal).cwiseAbs().maxCoeff(), 1e-12);
-    if (p.result.direct) {  // the plan is the straight line already (human_simple): nothing to gain or lose
-      EXPECT_NEAR(a.metrics.length_rad, a.raw_metrics.length_rad, 1e-9);
-      EXPECT_LE(a.metrics.smoothness, 1e-20);
+    if (p.result.direct) {  // the plan is the straight line already (human_simple): returned as it is
+      EXPECT_EQ(a.trajectory, p.result.trajectory);
+      EXPECT_EQ(a.smoothing_evaluations, 0);
+      EXPECT_EQ(a.metrics.length_rad, a.raw_metrics.length_rad);
     } else {
       EXPECT_LT(a.metrics.smoothness, a.raw_metrics.smoothness);
       EXPECT_LT(a.metrics.length_rad, a.raw_metrics.length_rad);
