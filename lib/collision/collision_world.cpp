@@ -353,15 +353,30 @@ bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) c
 
 bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
+  // Per link, whether a separating plane settled it the last time on this thread: a link that stays near an
+  // obstacle without touching it (a track above the floor) tries the planes before the inside points next
+  // time. Each tier proves what it says, so only the order changes, never the answer.
+  thread_local std::vector<uint8_t> apart_last;
+  if (apart_last.size() < links_.size()) apart_last.resize(links_.size(), 0);
   auto body_hits = [&](const CollisionQuery::BodyCheck& bc) {
     const Sphere& bb = body_bound_[bc.body];
     if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
     for (int l : bc.links) {
       // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
       if (link_env_conservative(state, l)) continue;
-      if (fallback && link_env_certain(state, l)) return true;
-      const HullRelation hull = link_env_hull_relation(state, l);
-      if (hull == HullRelation::apart) continue;
+      HullRelation hull = HullRelation::unknown;
+      const bool planes_first = apart_last[l] != 0;
+      if (planes_first) {
+        hull = link_env_hull_relation(state, l);
+        if (hull == HullRelation::apart) continue;
+        apart_last[l] = 0;
+      }
+      if (fallback && hull != HullRelation::overlap && link_env_certain(state, l)) return true;
+      if (!planes_first) hull = link_env_hull_relation(state, l);
+      if (hull == HullRelation::apart) {
+        apart_last[l] = 1;
+        continue;
+      }
       if (!fallback || hull == HullRelation::overlap) return true;
       fallbacks_.fetch_add(1, std::memory_order_relaxed);
       if (link_env_exact(state, l, nullptr)) return true;
