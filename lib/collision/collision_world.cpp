@@ -22,6 +22,26 @@ constexpr double kSeparationMargin_m = 1e-9;
 
 double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p - b.hi).cwiseMax(0.0).norm(); }
 
+thread_local uint64_t t_thread_checks = 0;
+
+/// True when a face plane of a box piece has every point (body frame, placed in the world by X_WB) beyond it by
+/// more than margin_m: then the points' hull and the box are apart. Three axes, O(points) each.
+bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, const ObstaclePiece& box, double margin_m) {
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 axis_W = box.box_axes.col(k);
+    const Vec3 axis_B = X_WB.linear().transpose() * axis_W;
+    const double offset = axis_W.dot(X_WB.translation() - box.box_centre);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& p : points_B) {
+      const double along = axis_B.dot(p) + offset;
+      lo = std::min(lo, along);
+      hi = std::max(hi, along);
+    }
+    if (lo > box.box_half[k] + margin_m || hi < -box.box_half[k] - margin_m) return true;
+  }
+  return false;
+}
+
 /// True when `clear` clears every sphere of the cover, or else every child of each sphere it cannot clear.
 template <class Clear>
 bool cover_clear(const SphereCover& cover, Clear clear) {
@@ -183,6 +203,13 @@ void CollisionWorld::append_body_frame_shapes(int link, std::vector<PlacedShape>
   }
 }
 
+void CollisionWorld::count_check() const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  ++t_thread_checks;
+}
+
+uint64_t CollisionWorld::thread_checks() { return t_thread_checks; }
+
 const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
   LinkField& f = link_fields_[link];
   std::call_once(f.once, [&] {
@@ -261,7 +288,7 @@ bool CollisionWorld::link_pair_exact(const FigureState& state, int a, int b) con
 
 bool CollisionWorld::in_collision_exact(const FigureState& state, const CollisionQuery& query,
                                         std::vector<Contact>* contacts) const {
-  checks_.fetch_add(1, std::memory_order_relaxed);
+  count_check();
   bool hit = false;
   for (int l : query.env_links_) {
     if (links_[l].empty()) continue;
@@ -321,6 +348,9 @@ HullRelation CollisionWorld::link_env_hull_relation(const FigureState& state, in
       all_apart = false;
       continue;
     }
+    // A box piece's own face planes first: one of them mostly separates a link near it (a track above the
+    // floor), at a fraction of the search's cost.
+    if (piece.is_box && box_face_separates(g.hull_B, X_WB, piece, kSeparationMargin_m)) continue;
     const HullRelation r = hull_relation(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), kSeparationMargin_m);
     if (r == HullRelation::overlap && g.convex) return HullRelation::overlap;
     all_apart = all_apart && r == HullRelation::apart;
@@ -352,7 +382,7 @@ bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) c
 }
 
 bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
-  checks_.fetch_add(1, std::memory_order_relaxed);
+  count_check();
   // Per link, whether a separating plane settled it the last time on this thread: a link that stays near an
   // obstacle without touching it (a track above the floor) tries the planes before the inside points next
   // time. Each tier proves what it says, so only the order changes, never the answer.
@@ -659,7 +689,7 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
 bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins,
                               bool refine) const {
   const std::vector<double>& margin_m = margins.any_m;
-  checks_.fetch_add(1, std::memory_order_relaxed);
+  count_check();
   for (int l : query.env_links_) {
     const LinkGeometry& g = links_[l];
     if (g.empty()) continue;

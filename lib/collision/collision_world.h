@@ -160,6 +160,11 @@ class CollisionWorld {
   /// Number of configuration checks made (all kinds) since construction, and how many needed the exact
   /// fallback on the fast path.
   uint64_t checks() const { return checks_.load(std::memory_order_relaxed); }
+  /// Checks made on the calling thread, by every world: what one piece of work cost, for work done on two
+  /// threads that must count only what one thread would have done (path_certificate.cpp).
+  static uint64_t thread_checks();
+  /// Takes `n` checks back from checks(): work done ahead on another thread and discarded.
+  void discount_checks(uint64_t n) const { checks_.fetch_sub(n, std::memory_order_relaxed); }
   uint64_t exact_fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
 
   /// Sets up now what the fast path otherwise sets up on first use (the distance fields of the environment,
@@ -216,6 +221,7 @@ class CollisionWorld {
   std::vector<char> link_has_allowed_obstacle_;
   CollisionQuery full_;
   mutable std::atomic<uint64_t> checks_{0};
+  void count_check() const;  ///< one more in checks() and in thread_checks()
   mutable std::atomic<uint64_t> fallbacks_{0};
 };
 

@@ -99,14 +99,13 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   // Breadth-first over the pieces, so that a colliding segment shows it at a coarse level: the verdict is
   // the same in any order (free exactly when every piece is). A piece's start but the segment's was the
   // middle of the piece it was split from, checked then: its grid points are checked from the next one on.
-  // Each worker takes pieces from its own queue from `next` on, and stops when either finds a collision.
+  // Each worker takes pieces from its own queue from `next` on, and stops at the first collision in its
+  // queue (not at the other's: so that the checks made, which the world counts, do not depend on timing).
   using Pieces = std::vector<std::pair<double, double>>;
-  std::atomic<bool> collided{false};
-  auto work = [&](Pieces& queue, size_t next, size_t until) {
+  auto work = [&](Pieces& queue, size_t next, size_t until, bool& collided) {
     FigureState state;
     LinkMargins margins;
     for (; next < queue.size() && next < until; ++next) {
-      if (collided.load(std::memory_order_relaxed)) return next;
       const auto [u0, u1] = queue[next];
       if ((u1 - u0) / fine > kGridPointsPerBound) {
         const double mid = 0.5 * (u0 + u1);
@@ -114,7 +113,7 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
         forward_kinematics(world_.figure(), a + mid * delta, state);
         if (world_.clear_by(state, query, margins, kRefine)) continue;
         if (world_.in_collision(state, query)) {
-          collided.store(true, std::memory_order_relaxed);
+          collided = true;
           return next;
         }
         queue.emplace_back(u0, mid);
@@ -125,7 +124,7 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
       for (int k = u0 > 0 ? 1 : 0; k <= n; ++k) {
         forward_kinematics(world_.figure(), a + (u0 + k * fine) * delta, state);
         if (world_.in_collision(state, query)) {
-          collided.store(true, std::memory_order_relaxed);
+          collided = true;
           return next;
         }
       }
@@ -137,19 +136,21 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   // are two cores): starting a thread costs about as much as a few checks.
   constexpr size_t kLevelsAlone = 15;          // pieces settled on this thread first (four levels)
   constexpr double kGridPointsPerThread = 64;  // what the second thread's share must hold at least
-  size_t next = work(queue, 0, kLevelsAlone);
-  if (collided.load()) return false;
+  bool collided = false;
+  size_t next = work(queue, 0, kLevelsAlone, collided);
+  if (collided) return false;
   Pieces rest(queue.begin() + static_cast<std::ptrdiff_t>(next), queue.end());
   double grid_points = 0;
   for (const auto& [u0, u1] : rest) grid_points += (u1 - u0) / fine;
   if (threads_ > 1 && rest.size() >= 2 && grid_points >= 2 * kGridPointsPerThread) {
     Pieces first(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2));
     Pieces second(rest.begin() + static_cast<std::ptrdiff_t>(rest.size() / 2), rest.end());
-    run_beside([&] { work(second, 0, SIZE_MAX); }, [&] { work(first, 0, SIZE_MAX); });
-  } else {
-    work(rest, 0, SIZE_MAX);
+    bool first_collided = false, second_collided = false;
+    run_beside([&] { work(second, 0, SIZE_MAX, second_collided); }, [&] { work(first, 0, SIZE_MAX, first_collided); });
+    return !first_collided && !second_collided;
   }
-  return !collided.load();
+  work(rest, 0, SIZE_MAX, collided);
+  return !collided;
 }
 
 TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points) {
@@ -160,15 +161,18 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   // Segments are independent: two threads take alternate ones (where there are two cores and enough
   // segments), each in order, and skip those past the first collision found so far; the result is then
   // read off in order, as one thread would have: the first failing segment, and what the ones before it
-  // say.
+  // say. The world's check count, too: the checks of segments past the first failing one are taken back.
   const size_t n = points.size() == 1 ? 1 : points.size() - 1;
   std::vector<SegmentCertificate> segment(n);
+  std::vector<uint64_t> checks(n, 0);
   std::atomic<size_t> first_failure{n};
   auto work = [&](size_t from, size_t stride) {
     for (size_t i = from; i < n && i < first_failure.load(std::memory_order_relaxed); i += stride) {
       const Eigen::VectorXd& a = points[i];
       const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
+      const uint64_t before = CollisionWorld::thread_checks();
       segment[i] = certifier.segment(a, b);
+      checks[i] = CollisionWorld::thread_checks() - before;
       if (!segment[i].free) {
         size_t seen = first_failure.load(std::memory_order_relaxed);
         while (i < seen && !first_failure.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
@@ -187,6 +191,10 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
     run_beside([&] { work(1, 2); }, [&] { work(0, 2); });
   else
     work(0, 1);
+  const size_t failed = first_failure.load();
+  uint64_t ahead = 0;
+  for (size_t i = failed + 1; i < n; ++i) ahead += checks[i];
+  certifier.world().discount_checks(ahead);
   for (size_t i = 0; i < n; ++i) {
     const SegmentCertificate& s = segment[i];
     out.continuous = out.continuous && s.continuous;

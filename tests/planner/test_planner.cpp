@@ -228,6 +228,25 @@ TEST(Planner, ThreadCountAndEvaluationOrderDoNotChangeTheResult) {
     EXPECT_EQ(one.trajectory[i], lazy.trajectory[i]);
   }
   EXPECT_LT(lazy.cells, one.cells);
+  EXPECT_EQ(one.cells, two.cells);
+  EXPECT_EQ(one.collision_checks, two.collision_checks);
+}
+
+TEST(Planner, TheCheckCountRepeatsWhereCertificatesFailAndAreRepaired) {
+  // two_apertures' first trajectory fails its certificate twice; the certificates run on two threads, and
+  // what one thread checks past the other's collision is not counted.
+  const Problem p = load_problem(test::kData + "/problems/two_apertures.yaml");
+  PlannerSettings s;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  const PlanResult first = plan(p, s);
+  ASSERT_EQ(first.status, "solved");
+  EXPECT_GE(first.repairs, 1);
+  for (int run = 0; run < 3; ++run) {
+    const PlanResult again = plan(p, s);
+    EXPECT_EQ(again.collision_checks, first.collision_checks);
+    EXPECT_EQ(again.trajectory, first.trajectory);
+  }
 }
 
 TEST(Planner, TheBombRobotBendsForwardUnderTheLintel) {
