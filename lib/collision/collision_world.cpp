@@ -384,8 +384,8 @@ bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) c
 bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
   count_check();
   // Per link, whether a separating plane settled it the last time on this thread: a link that stays near an
-  // obstacle without touching it (a track above the floor) tries the planes before the inside points next
-  // time. Each tier proves what it says, so only the order changes, never the answer.
+  // obstacle without touching it (a track above the floor) tries the planes first next time. Each tier proves
+  // what it says, so only the order changes, never the answer.
   thread_local std::vector<uint8_t> apart_last;
   if (apart_last.size() < links_.size()) apart_last.resize(links_.size(), 0);
   auto body_hits = [&](const CollisionQuery::BodyCheck& bc) {
@@ -393,7 +393,8 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
     for (int l : bc.links) {
       // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
-      if (link_env_conservative(state, l)) continue;
+      // A link the planes settled last time tries them first (its spheres failed then: a track's spheres
+      // reach into the floor it runs 1 cm above).
       HullRelation hull = HullRelation::unknown;
       const bool planes_first = apart_last[l] != 0;
       if (planes_first) {
@@ -401,6 +402,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
         if (hull == HullRelation::apart) continue;
         apart_last[l] = 0;
       }
+      if (link_env_conservative(state, l)) continue;
       if (fallback && hull != HullRelation::overlap && link_env_certain(state, l)) return true;
       if (!planes_first) hull = link_env_hull_relation(state, l);
       if (hull == HullRelation::apart) {
