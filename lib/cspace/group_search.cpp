@@ -42,18 +42,18 @@ class Admissibility {
     // inadmissible, unmemoized.)
     bool ok = true;
     const int n = grid_.dims();
-    std::vector<int> y(n);
-    std::vector<int> offset(n, -c_);
+    std::array<int, 4> offset{0, 0, 0, 0};  // no allocation per cell: this runs for every cell the search asks
+    for (int a = 0; a < n; ++a) offset[a] = -c_;
     while (ok) {
-      int64_t r2 = 0;
+      int64_t r2 = 0, k = 0;
       bool inside = true;
       for (int a = 0; a < n; ++a) {
-        y[a] = x[a] + offset[a];
+        const int y = x[a] + offset[a];
         r2 += static_cast<int64_t>(offset[a]) * offset[a];
-        inside = inside && y[a] >= 0 && y[a] < grid_.axes()[a].cells;
+        inside = inside && y >= 0 && y < grid_.axes()[a].cells;
+        k += static_cast<int64_t>(y) * grid_.stride(a);
       }
       if (inside && r2 <= static_cast<int64_t>(c_) * c_) {
-        const int64_t k = grid_.index(y);
         if (budget_ > 0 && grid_.state(k) == 0 && grid_.classified() >= budget_) {
           exhausted_ = true;
           return false;
