@@ -19,7 +19,21 @@ class Admissibility {
  public:
   Admissibility(CspaceGrid& grid, const CellTest& test, bool lazy, int c, int64_t start, int64_t goal)
       : grid_(grid), test_(test), lazy_(lazy), c_(c), start_(grid.coords4(start)), goal_(grid.coords4(goal)),
-        memo_(lazy ? grid.cell_count() : 0, 0) {}
+        memo_(lazy ? grid.cell_count() : 0, 0) {
+    // The offsets within Euclidean distance c, in lexicographic order (the order the cells are tested in).
+    if (!lazy || c <= 0) return;
+    const int n = grid.dims();
+    std::array<int, 4> offset{0, 0, 0, 0};
+    for (int a = 0; a < n; ++a) offset[a] = -c;
+    while (true) {
+      int64_t r2 = 0;
+      for (int a = 0; a < n; ++a) r2 += static_cast<int64_t>(offset[a]) * offset[a];
+      if (r2 <= static_cast<int64_t>(c) * c) ball_.push_back(offset);
+      int a = n - 1;
+      while (a >= 0 && ++offset[a] > c) offset[a--] = -c;
+      if (a < 0) break;
+    }
+  }
 
   /// Cells beyond the budget (classified cells, 0: none) are not admissible; exhausted() says it happened.
   void set_budget(int64_t max_classified) { budget_ = max_classified; }
@@ -40,32 +54,27 @@ class Admissibility {
     // No forbidden cell within Euclidean distance c (cells beyond the grid count as free), as the
     // distance transform would say. (Within a budget, a neighbour it cannot classify makes the cell
     // inadmissible, unmemoized.)
-    bool ok = true;
     const int n = grid_.dims();
-    std::array<int, 4> offset{0, 0, 0, 0};  // no allocation per cell: this runs for every cell the search asks
-    for (int a = 0; a < n; ++a) offset[a] = -c_;
-    while (ok) {
-      int64_t r2 = 0, k = 0;
+    for (const std::array<int, 4>& offset : ball_) {
+      int64_t k = 0;
       bool inside = true;
       for (int a = 0; a < n; ++a) {
         const int y = x[a] + offset[a];
-        r2 += static_cast<int64_t>(offset[a]) * offset[a];
         inside = inside && y >= 0 && y < grid_.axes()[a].cells;
         k += static_cast<int64_t>(y) * grid_.stride(a);
       }
-      if (inside && r2 <= static_cast<int64_t>(c_) * c_) {
-        if (budget_ > 0 && grid_.state(k) == 0 && grid_.classified() >= budget_) {
-          exhausted_ = true;
-          return false;
-        }
-        if (grid_.forbidden(k, test_)) ok = false;
+      if (!inside) continue;
+      if (budget_ > 0 && grid_.state(k) == 0 && grid_.classified() >= budget_) {
+        exhausted_ = true;
+        return false;
       }
-      int a = n - 1;
-      while (a >= 0 && ++offset[a] > c_) offset[a--] = -c_;
-      if (a < 0) break;
+      if (grid_.forbidden(k, test_)) {
+        memo_[cell] = 2;
+        return false;
+      }
     }
-    memo_[cell] = ok ? 1 : 2;
-    return ok;
+    memo_[cell] = 1;
+    return true;
   }
 
  private:
@@ -80,6 +89,7 @@ class Admissibility {
   int c_;
   std::array<int, 4> start_, goal_;
   std::vector<uint8_t> memo_;
+  std::vector<std::array<int, 4>> ball_;  // lazy, c > 0: the offsets of the cells within distance c
   int64_t budget_ = 0;
   bool exhausted_ = false;
 };
