@@ -2,8 +2,8 @@
 // planned with the default settings (regions, eager, 32 cells per axis), with lazy cell search, and, side by
 // side in the same run, with OMPL's RRTConnect (same collision world and certificate; 10 s limit). Every run
 // gets a fresh collision world, built before the clock starts (its distance fields fill in on first use,
-// during the run, alike for every planner); the time is the planner call: planning, certificate and the
-// path's metrics.
+// during the run, alike for every planner); the time is the planner's own clock, the result record's
+// times_s.total: from the call to the certified path (measuring the path afterwards is not part of it).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -30,6 +30,7 @@ void plan_problem(benchmark::State& st, const std::string& path, bool lazy) {
     world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
     st.ResumeTiming();
     const PlanResult r = plan(problem, settings, *world);
+    st.SetIterationTime(r.time_total_s);
     cells += static_cast<double>(r.cells);
     cspace_s += r.time_cspace_s + r.time_search_s;
     solved = solved && r.status == "solved" && r.certified;
@@ -50,6 +51,7 @@ void plan_problem_ompl(benchmark::State& st, const std::string& path, const std:
     world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
     st.ResumeTiming();
     const PlanResult r = plan_with_ompl(problem, settings, *world);
+    st.SetIterationTime(r.time_total_s);
     solved += r.status == "solved" && r.certified;
     ++runs;
   }
@@ -66,6 +68,7 @@ const int registered = [] {
       benchmark::RegisterBenchmark(("BM_Plan/" + p.stem().string() + (lazy ? "/lazy_cells" : "/eager_regions")).c_str(),
                                    [p, lazy](benchmark::State& st) { plan_problem(st, p.string(), lazy); })
           ->Iterations(1)
+          ->UseManualTime()
           ->Repetitions(5)
           ->ReportAggregatesOnly(true)
           ->Unit(benchmark::kMillisecond);
@@ -73,6 +76,7 @@ const int registered = [] {
     benchmark::RegisterBenchmark(("BM_Plan/" + p.stem().string() + "/ompl_RRTConnect").c_str(),
                                  [p](benchmark::State& st) { plan_problem_ompl(st, p.string(), "RRTConnect"); })
         ->Iterations(1)
+        ->UseManualTime()
         ->Repetitions(5)
         ->ReportAggregatesOnly(true)
         ->Unit(benchmark::kMillisecond);
