@@ -93,12 +93,18 @@ class Planner {
       return r;
     }
     check_ungrouped_joints();
-    if (settings_.direct_first && certify_direct(r)) {
-      r.time_total_s = seconds_since(t0);
-      r.metrics = measure_path(world_, r.trajectory);
-      r.collision_checks = world_.checks();
-      return r;
-    }
+    if (!(settings_.direct_first && certify_direct(r))) plan_by_groups(r, t0);
+    // The time to a certified path; measuring it (metrics/path_metrics.h) is not part of planning.
+    r.time_total_s = seconds_since(t0);
+    if (r.status == "solved") r.metrics = measure_path(world_, r.trajectory);
+    r.collision_checks = world_.checks();
+    return r;
+  }
+
+ private:
+  /// The groups plan, and their trajectory is certified; certification failures re-plan. Work already in `r`
+  /// (the straight motion's certificate) still counts in its times.
+  void plan_by_groups(PlanResult& r, Clock::time_point t0) {
     assumed_failures_.clear();
     // Certification failures re-plan with more clearance, then with finer grids (cell centres are what the
     // groups test; finer cells leave less between them), at most three times.
@@ -134,14 +140,8 @@ class Planner {
       for (const auto& f : assumed_failures_) groups += (groups.empty() ? "" : "; ") + f;
       r.failure_reason = groups + "; local repair of the straight-line motion failed: " + r.failure_reason;
     }
-    // The time to a certified path; measuring it (metrics/path_metrics.h) is not part of planning.
-    r.time_total_s = seconds_since(t0);
-    if (r.status == "solved") r.metrics = measure_path(world_, r.trajectory);
-    r.collision_checks = world_.checks();
-    return r;
   }
 
- private:
   void check_ungrouped_joints() const {
     std::vector<char> grouped(figure_.dof_count(), 0);
     for (const auto& g : groups_)
