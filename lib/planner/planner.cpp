@@ -106,8 +106,10 @@ class Planner {
   /// (the straight motion's certificate) still counts in its times.
   void plan_by_groups(PlanResult& r, Clock::time_point t0) {
     assumed_failures_.clear();
-    // Certification failures re-plan with more clearance, then with finer grids (cell centres are what the
-    // groups test; finer cells leave less between them), at most three times.
+    // Certification failures (after local repair, when on) re-plan with more clearance, then with finer grids
+    // (cell centres are what the groups test; finer cells leave less between them), at most three times. A
+    // grasp's goal a few millimetres from the object defeats the repair's windows more often than the finer
+    // grids (MotionBenchMaker bookshelf easy 1-100, lazy cells: 94 solved with one re-plan, 100 with three).
     GroupSearchSettings search = settings_.search;
     resolution_ = settings_.resolution;
     for (int attempt = 0; attempt < 4; ++attempt) {
@@ -128,7 +130,6 @@ class Planner {
       r.status = "no_path";
       r.failure_reason = "trajectory failed certification at step " + std::to_string(settings_.certify_step) + " (" +
                          certification_failure_ + ")";
-      if (settings_.repair && attempt >= 1) break;  // the repair had its chance twice: re-planning finer seldom helps
       if (attempt == 0) search.clearance_cells += 2;
       else resolution_ = resolution_ * 3 / 2;
       if (settings_.progress)

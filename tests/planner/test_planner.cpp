@@ -176,6 +176,30 @@ TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   EXPECT_FALSE(without.failure_reason.empty());
 }
 
+TEST(Planner, AGraspTheRepairCannotFixIsReplannedOnFinerGrids) {
+  // MotionBenchMaker bookshelf easy 0052: the left gripper's goal is millimetres from a can. The groups' path
+  // fails its certificate there, and neither local repair nor more clearance fixes it; the finer grids do.
+  FigureSource fs;
+  fs.urdf_path = test::kBaxterMbmUrdf;
+  fs.srdf_path = test::kBaxterSrdf;
+  const std::string dir = std::string(ANTHROPLAN_MBM_DIR) + "/problems/bookshelf_tall_both_arms_easy_baxter/";
+  const Problem p = assemble_problem(fs, dir + "scene0052.yaml", dir + "request0052.yaml");
+  PlannerSettings s;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.time_limit_s = 30;
+  std::vector<std::string> lines;
+  s.progress = [&](const std::string& line) { lines.push_back(line); };
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_EQ(r.trajectory.front(), p.start);
+  EXPECT_EQ(r.trajectory.back(), p.goal);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
+    return l.find("re-planning with clearance 4, 48 cells per axis") != std::string::npos;
+  }));
+}
+
 TEST(Planner, LookaheadGuessesThatCannotDifferInWhatBlocksThemAreSkipped) {
   // The base group's first guess fails: upright (the waist's start and goal), the torso meets the lintel.
   // The other guesses move only the arms (their start and goal differ), and the search without the arms'
