@@ -308,8 +308,29 @@ double prism_surface_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closes
     }
   };
   static const Normals normals;
-  const int k = static_cast<int>(std::floor(std::atan2(l.y(), l.x()) * (kCylinderSides / (2.0 * M_PI))));
-  const int side = ((k % kCylinderSides) + kCylinderSides) % kCylinderSides;
+  // The side whose normal is nearest the point's polar angle is the one whose normal has the largest dot
+  // product with it. A polynomial atan2 (within 1e-5 rad; a side spans 0.2) finds it or a neighbour, and the
+  // three dot products decide exactly.
+  const double ax = std::abs(l.x()), ay = std::abs(l.y()), big = std::max(ax, ay);
+  double angle = 0.0;
+  if (big > 0) {
+    const double t = std::min(ax, ay) / big, t2 = t * t;
+    angle = ((-0.0464964749 * t2 + 0.15931422) * t2 - 0.327622764) * t2 * t + t;
+    if (ay > ax) angle = 0.5 * M_PI - angle;
+    if (l.x() < 0) angle = M_PI - angle;
+    if (l.y() < 0) angle = -angle;
+  }
+  const int k = static_cast<int>(std::floor(angle * (kCylinderSides / (2.0 * M_PI))));
+  int side = 0;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int j = k - 1; j <= k + 1; ++j) {
+    const int candidate = ((j % kCylinderSides) + kCylinderSides) % kCylinderSides;
+    const double along = normals.c[candidate] * l.x() + normals.s[candidate] * l.y();
+    if (along > best) {
+      best = along;
+      side = candidate;
+    }
+  }
   const double c = normals.c[side], s = normals.s[side];
   const double u = c * l.x() + s * l.y(), v = -s * l.x() + c * l.y();  // along the normal, along the side
   const double a = b.prism_apothem, hz = b.prism_half_length;
