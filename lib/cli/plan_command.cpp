@@ -31,6 +31,8 @@ const char* kHelp =
     "  --joints-per-group N       1, 2 or 3 (default 2)\n"
     "  --resolution N             cells per axis of every group grid (default 32)\n"
     "  --clearance N              the clearance variable, in cells (default 2; relaxed when needed)\n"
+    "  --clearance-detour F       cell search: a path keeping the clearance more than F times as long as the\n"
+    "                             path at one cell less takes that one (default 1.5; 0: off)\n"
     "  --parameter P              nontemporal (default) or temporal\n"
     "  --search S                 regions (default: region graph A*) or cells (cell A*)\n"
     "  --evaluation E             eager (default: full slices) or lazy (cells the search reaches; with --search cells)\n"
@@ -100,6 +102,10 @@ int plan_command(const std::vector<std::string>& args) {
       } else if (a == "--clearance") {
         settings.search.clearance_cells = option_int(a, value());
         if (settings.search.clearance_cells < 0) throw std::invalid_argument("--clearance must be >= 0");
+      } else if (a == "--clearance-detour") {
+        settings.search.clearance_detour = option_double(a, value());
+        if (!(settings.search.clearance_detour == 0 || settings.search.clearance_detour >= 1))
+          throw std::invalid_argument("--clearance-detour must be 0 (off) or at least 1");
       } else if (a == "--parameter") {
         const std::string v = value();
         if (v != "temporal" && v != "nontemporal") throw std::invalid_argument("--parameter expects temporal or nontemporal");

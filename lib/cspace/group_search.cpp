@@ -434,24 +434,33 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       }
     }
   }
-  for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
+  // One search at clearance c: the cells of its path (empty: none), and the regions it searched.
+  struct AtClearance {
+    std::vector<int64_t> cells;
+    int regions = 0;
+    std::vector<int> region_of_cell, region_sequence;
+    std::vector<std::pair<int, int>> region_graph;
+    bool exhausted = false;
+  };
+  auto search_at = [&](int c) {
+    AtClearance out;
     Admissibility admissible_at_clearance(grid, forbidden, lazy, c, s, g);
     if (lazy) admissible_at_clearance.set_budget(settings.max_classified_cells);
     auto admissible = [&](int64_t cell) { return (avoided.empty() || !avoided[cell]) && admissible_at_clearance(cell); };
-    std::vector<int64_t> cells;
+    std::vector<int64_t>& cells = out.cells;
     if (settings.search == GroupSearchSettings::Search::cells || temporal) {
       cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; });
     } else {
       std::vector<char> ok(grid.cell_count());
       for (int64_t k = 0; k < grid.cell_count(); ++k) ok[k] = admissible(k);
       const Regions regions = decompose(grid, [&](int64_t k) { return ok[k] != 0; });
-      result.regions = regions.count;
+      out.regions = regions.count;
       if (settings.keep_decomposition) {
-        result.region_of_cell = regions.of_cell;
-        result.region_graph.clear();
+        out.region_of_cell = regions.of_cell;
+        out.region_graph.clear();
         for (int a = 0; a < regions.count; ++a)
           for (int b : regions.adjacent[a])
-            if (a < b) result.region_graph.emplace_back(a, b);
+            if (a < b) out.region_graph.emplace_back(a, b);
       }
       const int rs = regions.of_cell[s], rg = regions.of_cell[g];
       const std::vector<int> seq = region_astar(regions, rs, rg);
@@ -488,16 +497,46 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
           }
           cells.insert(cells.end(), leg.begin() + 1, leg.end());
         }
-        result.region_sequence = seq;
+        out.region_sequence = seq;
       }
     }
-    if (!cells.empty()) {
+    out.exhausted = admissible_at_clearance.exhausted();
+    return out;
+  };
+  for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
+    AtClearance at = search_at(c);
+    if (!at.cells.empty()) {
+      // Beyond the paper (cell search): a path that keeps clearance c only by a detour, more than
+      // clearance_detour times the length (in cell steps) of the path at c - 1, gives way to that one (a robot
+      // turned about to keep its distance from a wall it would pass straight by). Region paths run through
+      // the regions' centres, so their lengths do not tell a detour: the region search keeps the paper's rule.
+      const bool cell_search = settings.search == GroupSearchSettings::Search::cells || temporal;
+      const double detour = cell_search ? settings.clearance_detour : 0.0;
+      while (detour > 0 && c > 0) {
+        AtClearance lower = search_at(c - 1);
+        if (lower.cells.empty() ||
+            static_cast<double>(lower.cells.size()) * detour >= static_cast<double>(at.cells.size()))
+          break;
+        at = std::move(lower);
+        --c;
+      }
       result.found = true;
       result.clearance_cells_used = c;
-      result.path = to_points(grid, cells, start, goal);
+      result.path = to_points(grid, at.cells, start, goal);
+      result.regions = at.regions;
+      result.region_sequence = std::move(at.region_sequence);
+      if (settings.keep_decomposition) {
+        result.region_of_cell = std::move(at.region_of_cell);
+        result.region_graph = std::move(at.region_graph);
+      }
       return result;
     }
-    if (admissible_at_clearance.exhausted()) {
+    result.regions = at.regions;
+    if (settings.keep_decomposition) {
+      result.region_of_cell = std::move(at.region_of_cell);
+      result.region_graph = std::move(at.region_graph);
+    }
+    if (at.exhausted) {
       result.failure = "cell budget of " + std::to_string(settings.max_classified_cells) + " cells spent at " + res.str();
       return result;
     }

@@ -16,6 +16,10 @@ struct GroupSearchSettings {
   /// within that many cells of the start and goal cells. Relaxed one cell at a time down to 0 when no path
   /// exists; the result says what was used.
   int clearance_cells = 2;
+  /// Beyond the paper, cell search only: a path found at clearance c that is more than this many times as
+  /// long (in cell steps) as the path at c - 1 gives way to it, one cell at a time (a detour made only to keep
+  /// the distance). 0: never (the paper's rule alone: relaxed only where no path exists).
+  double clearance_detour = 1.5;
   /// Temporal parameter: axis 0 (the parameter t) never decreases along the path. Nontemporal by default.
   bool temporal = false;
   enum class Search { regions, cells } search = Search::regions;

@@ -58,6 +58,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("joints_per_group").value(settings.grouping.joints_per_group);
   j.key("resolution").value(settings.resolution);
   j.key("clearance_cells").value(settings.search.clearance_cells);
+  j.key("clearance_detour").value(settings.search.clearance_detour);  // beyond FORMATS.md
   j.key("parameter").value(settings.search.temporal ? "temporal" : "nontemporal");
   j.key("search").value(search_name(settings.search.search));
   j.key("evaluation").value(evaluation_name(settings.search.evaluation));

@@ -145,6 +145,9 @@ TEST(CheckCommand, BadCommandLinesExitTwo) {
   EXPECT_EQ(run_anthroplan("check --urdf x.urdf", test::kTestData).exit_code, 2);
   EXPECT_EQ(run_anthroplan("check broken/ok/problem.yaml --bogus", test::kTestData).exit_code, 2);
   EXPECT_EQ(run_anthroplan("check --help", test::kTestData).exit_code, 0);
+  const CommandRun detour = run_anthroplan("plan broken/ok/problem.yaml -o /dev/null --clearance-detour 0.5", test::kTestData);
+  EXPECT_EQ(detour.exit_code, 2);
+  EXPECT_NE(detour.err.find("--clearance-detour must be 0 (off) or at least 1"), std::string::npos) << detour.err;
 }
 
 TEST(CheckCommand, ValidMotionBenchMakerProblemPrintsFigureObstaclesAndClearance) {

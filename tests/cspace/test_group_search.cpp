@@ -92,6 +92,34 @@ TEST(GroupSearch, ClearanceIsRelaxedWhenTheGapIsNarrowAndTheResultSaysSo) {
   EXPECT_GE(r.clearance_cells_used, 0);
 }
 
+TEST(GroupSearch, ACellPathThatKeepsItsClearanceOnlyByADetourGivesWay) {
+  // A block above the straight line leaves a passage two cells high below it, at the grid's edge: at
+  // clearance 2 the path must go over the block (about twice as long), at clearance 1 it passes below.
+  const CellTest block = [](const std::vector<double>& p) { return p[0] > 0.45 && p[0] < 0.55 && p[1] > 0.05 && p[1] < 0.6; };
+  auto highest = [](const GroupSearchResult& r) {
+    double q = 0;
+    for (const auto& p : r.path) q = std::max(q, p[1]);
+    return q;
+  };
+  for (auto evaluation : {GroupSearchSettings::Evaluation::eager, GroupSearchSettings::Evaluation::lazy}) {
+    GroupSearchSettings s;
+    s.search = GroupSearchSettings::Search::cells;
+    s.evaluation = evaluation;
+    s.clearance_cells = 2;
+    CspaceGrid relaxed = grid2(40);
+    const GroupSearchResult below = search_group(relaxed, {0.1, 0.1}, {0.9, 0.1}, block, s);
+    expect_path_free(relaxed, below, block);
+    EXPECT_EQ(below.clearance_cells_used, 1);
+    EXPECT_LT(highest(below), 0.2);
+    s.clearance_detour = 0;  // the paper's rule alone
+    CspaceGrid kept = grid2(40);
+    const GroupSearchResult over = search_group(kept, {0.1, 0.1}, {0.9, 0.1}, block, s);
+    expect_path_free(kept, over, block);
+    EXPECT_EQ(over.clearance_cells_used, 2);
+    EXPECT_GT(highest(over), 0.6);
+  }
+}
+
 TEST(GroupSearch, NoGapMeansNoPathWithAReason) {
   CspaceGrid grid = grid2(30);
   const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, wall_with_gap(2, 3), {});

@@ -200,6 +200,32 @@ TEST(Planner, AGraspTheRepairCannotFixIsReplannedOnFinerGrids) {
   }));
 }
 
+TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {
+  // bomb_robot_simple with the cell search: at clearance 2 the base group's only path turns the robot about
+  // (yaw to pi and back) to keep two cells from the wall; the path at clearance 1, half as long, drives past.
+  const Problem p = load_problem(test::kData + "/problems/bomb_robot_simple.yaml");
+  const int yaw = p.figure->find_dof("base_yaw");
+  PlannerSettings s;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  auto largest_yaw = [&](const PlanResult& r) {
+    double m = 0;
+    for (const auto& q : r.trajectory) m = std::max(m, std::abs(q[yaw]));
+    return m;
+  };
+  const PlanResult straight = plan(p, s);
+  ASSERT_EQ(straight.status, "solved") << straight.failure_reason;
+  EXPECT_TRUE(straight.certified);
+  EXPECT_EQ(straight.groups[0].clearance_cells_used, 1);
+  EXPECT_LE(largest_yaw(straight), p.goal[yaw] + 1e-9);
+  s.search.clearance_detour = 0;  // the paper's rule alone
+  const PlanResult about = plan(p, s);
+  ASSERT_EQ(about.status, "solved") << about.failure_reason;
+  EXPECT_EQ(about.groups[0].clearance_cells_used, 2);
+  EXPECT_GT(largest_yaw(about), 2.5);
+  EXPECT_LT(straight.metrics.length_rad, 0.5 * about.metrics.length_rad);
+}
+
 TEST(Planner, LookaheadGuessesThatCannotDifferInWhatBlocksThemAreSkipped) {
   // The base group's first guess fails: upright (the waist's start and goal), the torso meets the lintel.
   // The other guesses move only the arms (their start and goal differ), and the search without the arms'
