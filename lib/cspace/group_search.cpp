@@ -503,6 +503,15 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     out.exhausted = admissible_at_clearance.exhausted();
     return out;
   };
+  // The result says what the search it reports (found or last) decomposed.
+  auto report_regions = [&](AtClearance& at) {
+    result.regions = at.regions;
+    result.region_sequence = std::move(at.region_sequence);
+    if (settings.keep_decomposition) {
+      result.region_of_cell = std::move(at.region_of_cell);
+      result.region_graph = std::move(at.region_graph);
+    }
+  };
   for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
     AtClearance at = search_at(c);
     if (!at.cells.empty()) {
@@ -523,19 +532,10 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       result.found = true;
       result.clearance_cells_used = c;
       result.path = to_points(grid, at.cells, start, goal);
-      result.regions = at.regions;
-      result.region_sequence = std::move(at.region_sequence);
-      if (settings.keep_decomposition) {
-        result.region_of_cell = std::move(at.region_of_cell);
-        result.region_graph = std::move(at.region_graph);
-      }
+      report_regions(at);
       return result;
     }
-    result.regions = at.regions;
-    if (settings.keep_decomposition) {
-      result.region_of_cell = std::move(at.region_of_cell);
-      result.region_graph = std::move(at.region_graph);
-    }
+    report_regions(at);
     if (at.exhausted) {
       result.failure = "cell budget of " + std::to_string(settings.max_classified_cells) + " cells spent at " + res.str();
       return result;
