@@ -442,13 +442,14 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     std::vector<std::pair<int, int>> region_graph;
     bool exhausted = false;
   };
+  const bool cell_search = settings.search == GroupSearchSettings::Search::cells || temporal;
   auto search_at = [&](int c) {
     AtClearance out;
     Admissibility admissible_at_clearance(grid, forbidden, lazy, c, s, g);
     if (lazy) admissible_at_clearance.set_budget(settings.max_classified_cells);
     auto admissible = [&](int64_t cell) { return (avoided.empty() || !avoided[cell]) && admissible_at_clearance(cell); };
     std::vector<int64_t>& cells = out.cells;
-    if (settings.search == GroupSearchSettings::Search::cells || temporal) {
+    if (cell_search) {
       cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; });
     } else {
       std::vector<char> ok(grid.cell_count());
@@ -519,7 +520,6 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       // clearance_detour times the length (in cell steps) of the path at c - 1, gives way to that one (a robot
       // turned about to keep its distance from a wall it would pass straight by). Region paths run through
       // the regions' centres, so their lengths do not tell a detour: the region search keeps the paper's rule.
-      const bool cell_search = settings.search == GroupSearchSettings::Search::cells || temporal;
       const double detour = cell_search ? settings.clearance_detour : 0.0;
       while (detour > 0 && c > 0) {
         AtClearance lower = search_at(c - 1);
