@@ -55,7 +55,7 @@ target_link_libraries(anthroplan_cspace PUBLIC anthroplan_core PRIVATE Threads::
 
 # metrics: how good a trajectory is (lengths, clearance, smoothness, reversals, duration), for every planner.
 add_library(anthroplan_metrics lib/metrics/path_metrics.cpp)
-target_link_libraries(anthroplan_metrics PUBLIC anthroplan_collision)
+target_link_libraries(anthroplan_metrics PUBLIC anthroplan_collision PRIVATE Threads::Threads)
 
 # planner: grouping scheme, sequential and control algorithms, parameter chain, playback, backtracking.
 add_library(anthroplan_planner lib/planner/grouping.cpp lib/planner/planner.cpp lib/planner/local_repair.cpp)

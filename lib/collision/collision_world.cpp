@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <queue>
+#include <tuple>
 
 #include "collision/hull_separation.h"
 #include "geometry/exact_geometry.h"
@@ -62,7 +63,7 @@ struct CollisionWorld::LinkGeometry {
   SphereCover cover_B;                    // of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
-  std::vector<Vec3> hull_B;               // vertices of the convex hull of every polyhedron
+  std::vector<Vec3> hull_B;               // points whose hull is that of every polyhedron (its vertices, maybe more)
   bool convex = false;                    // one closed convex polyhedron: the hull is the link
   bool empty() const { return polyhedra_B.empty(); }
   std::vector<TriangleMesh> posed(const Pose& X_WB) const {
@@ -94,7 +95,10 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
       TriangleMesh poly_S = circumscribing_polyhedron(ps.shape);
       // A link mesh that does not bound a solid (cracks, holes) is replaced by its convex hull, which holds it:
       // links are solids (FORMATS.md), and the hull keeps "free" true for the mesh.
-      if (ps.shape.type == ShapeType::mesh && !poly_S.is_closed()) poly_S = convex_hull(poly_S.vertices);
+      if (ps.shape.type == ShapeType::mesh && !poly_S.is_closed()) {
+        TriangleMesh hull = convex_hull(poly_S.vertices);
+        if (!hull.triangles.empty()) poly_S = std::move(hull);  // a flat mesh stays as it is: no solid
+      }
       const Pose X_BS = links[l].X_BL * ps.X_FS;
       const bool closed = poly_S.is_closed();
       g.polyhedra_B.push_back(poly_S.transformed(X_BS));
@@ -104,8 +108,14 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     }
     if (points.empty()) continue;
     g.bound_B = bounding_sphere(points);
-    g.hull_B = convex_hull(points).vertices;
     g.convex = g.polyhedra_B.size() == 1 && g.closed[0] && g.polyhedra_B[0].is_convex();
+    // Only the hull's vertices are used (support points): any points that hold them and lie in the hull serve.
+    if (g.convex) {
+      g.hull_B = g.polyhedra_B[0].vertices;
+    } else {
+      g.hull_B = convex_hull(points).vertices;
+      if (g.hull_B.empty()) g.hull_B = points;  // all in one plane
+    }
     for (const auto& m : g.polyhedra_B) {
       const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
       for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
@@ -149,12 +159,22 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   CollisionQuery q;
   q.env_links_ = std::move(environment_links);
   q.self_pairs_ = std::move(self_pairs);
-  std::map<int, std::vector<int>> by_body;
+  // Links grouped by body (bodies ascending, links in the given order).
+  std::vector<std::pair<int, int>> body_link;  // (body, link)
   for (int l : q.env_links_)
-    if (!links_[l].empty()) by_body[figure_.links()[l].body].push_back(l);
-  for (auto& [body, ls] : by_body) q.env_bodies_.push_back({body, std::move(ls)});
-  // Group by body pair; the body with the smaller bound moves against the other body's field.
-  std::map<std::pair<int, int>, std::map<int, std::vector<int>>> by_pair;
+    if (!links_[l].empty()) body_link.emplace_back(figure_.links()[l].body, l);
+  std::stable_sort(body_link.begin(), body_link.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [body, l] : body_link) {
+    if (q.env_bodies_.empty() || q.env_bodies_.back().body != body) q.env_bodies_.push_back({body, {}});
+    q.env_bodies_.back().links.push_back(l);
+  }
+  // Group by body pair; the body with the smaller bound moves against the other body's field. Body pairs
+  // ascending, then the moving link ascending, its partners in the given order.
+  struct PairEntry {
+    int body_a, body_b, a, b;
+  };
+  std::vector<PairEntry> entries;
   for (auto [a, b] : q.self_pairs_) {
     if (links_[a].empty() || links_[b].empty()) continue;
     int ba = figure_.links()[a].body, bb = figure_.links()[b].body;
@@ -162,12 +182,17 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
       std::swap(a, b);
       std::swap(ba, bb);
     }
-    by_pair[{ba, bb}][a].push_back(b);
+    entries.push_back({ba, bb, a, b});
   }
-  for (auto& [bodies, groups] : by_pair) {
-    CollisionQuery::BodyPair bp{bodies.first, bodies.second, {}};
-    for (auto& [link, others] : groups) bp.groups.push_back({link, std::move(others)});
-    q.body_pairs_.push_back(std::move(bp));
+  std::stable_sort(entries.begin(), entries.end(), [](const PairEntry& x, const PairEntry& y) {
+    return std::tie(x.body_a, x.body_b, x.a) < std::tie(y.body_a, y.body_b, y.a);
+  });
+  for (const PairEntry& e : entries) {
+    if (q.body_pairs_.empty() || q.body_pairs_.back().moving != e.body_a || q.body_pairs_.back().other != e.body_b)
+      q.body_pairs_.push_back({e.body_a, e.body_b, {}});
+    auto& groups = q.body_pairs_.back().groups;
+    if (groups.empty() || groups.back().link != e.a) groups.push_back({e.a, {}});
+    groups.back().others.push_back(e.b);
   }
   return q;
 }

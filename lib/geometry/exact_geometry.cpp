@@ -6,12 +6,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/convex_hull_3.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/convex_hull_3_to_face_graph.h>
 #include <CGAL/squared_distance_3.h>
 
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 
 namespace anthroplan {
 
@@ -95,8 +97,27 @@ struct ExactMesh::Impl {
   Aabb bounds;
   Mesh mesh;
   bool closed = false;
-  std::unique_ptr<Tree> tree;
-  std::unique_ptr<Inside> inside;
+  /// The tree of the faces (and, when closed, the inside test on it), built on the first query: many meshes
+  /// (links' own distance fields, obstacles whose links are settled by the fast tiers) never get one.
+  std::once_flag built;
+  std::unique_ptr<Tree> tree_;
+  std::unique_ptr<Inside> inside_;
+  void build() {
+    std::call_once(built, [this] {
+      tree_ = std::make_unique<Tree>(faces(mesh).first, faces(mesh).second, mesh);
+      tree_->build();
+      tree_->accelerate_distance_queries();
+      if (closed) inside_ = std::make_unique<Inside>(*tree_);
+    });
+  }
+  const Tree& tree() {
+    build();
+    return *tree_;
+  }
+  const Inside* inside() {
+    build();
+    return inside_.get();
+  }
 };
 
 ExactMesh::ExactMesh(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
@@ -123,9 +144,6 @@ ExactMesh::ExactMesh(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
     }
   }
   impl_->closed = manifold && m.is_closed() && CGAL::is_closed(impl_->mesh);
-  impl_->tree = std::make_unique<Tree>(faces(impl_->mesh).first, faces(impl_->mesh).second, impl_->mesh);
-  impl_->tree->accelerate_distance_queries();
-  if (impl_->closed) impl_->inside = std::make_unique<Inside>(*impl_->tree);
 }
 
 ExactMesh::~ExactMesh() = default;
@@ -137,11 +155,12 @@ const Aabb& ExactMesh::bounds() const { return impl_->bounds; }
 const TriangleMesh& ExactMesh::mesh() const { return impl_->source; }
 
 bool ExactMesh::contains(const Vec3& p) const {
-  return impl_->inside && (*impl_->inside)(to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;
+  const Inside* inside = impl_->inside();
+  return inside && (*inside)(to_point(p)) != CGAL::ON_UNBOUNDED_SIDE;
 }
 
 double ExactMesh::surface_distance(const Vec3& p) const {
-  return std::sqrt(CGAL::to_double(impl_->tree->squared_distance(to_point(p))));
+  return std::sqrt(CGAL::to_double(impl_->tree().squared_distance(to_point(p))));
 }
 
 bool ExactMesh::intersects(const TriangleMesh& other, bool other_closed) const {
@@ -149,7 +168,7 @@ bool ExactMesh::intersects(const TriangleMesh& other, bool other_closed) const {
   if (!boxes_overlap(ob, impl_->bounds)) return false;
   for (const auto& t : other.triangles) {
     if (!boxes_overlap(triangle_box(other, t), impl_->bounds)) continue;
-    if (impl_->tree->do_intersect(to_triangle(other, t))) return true;
+    if (impl_->tree().do_intersect(to_triangle(other, t))) return true;
   }
   // Surfaces apart: one solid may still hold a whole component of the other.
   if (impl_->closed && holds_component(*this, other)) return true;
@@ -169,7 +188,7 @@ double ExactMesh::distance(const TriangleMesh& other, bool other_closed) const {
   // Start from vertex-to-surface distances (tree queries), then refine with every triangle pair whose boxes
   // are closer than the best so far.
   double best = std::numeric_limits<double>::infinity();
-  for (const Vec3& v : other.vertices) best = std::min(best, CGAL::to_double(impl_->tree->squared_distance(to_point(v))));
+  for (const Vec3& v : other.vertices) best = std::min(best, CGAL::to_double(impl_->tree().squared_distance(to_point(v))));
   const TriangleMesh& self = impl_->source;
   std::vector<Aabb> other_boxes;
   other_boxes.reserve(other.triangles.size());
@@ -188,11 +207,17 @@ double ExactMesh::distance(const TriangleMesh& other, bool other_closed) const {
 }
 
 TriangleMesh convex_hull(const std::vector<Vec3>& points) {
+  // From the Delaunay triangulation (exact predicates, degeneracies resolved symbolically), not CGAL 5.5's
+  // quickhull: that one reads and unlinks freed list nodes on inputs with many coplanar points, such as a
+  // cylinder's prism posed in a link frame (seen under valgrind on Baxter's right_upper_elbow_visual).
+  // Points on the hull's faces may stay as vertices of the triangulated faces.
   std::vector<Point> pts;
   pts.reserve(points.size());
   for (const Vec3& p : points) pts.push_back(to_point(p));
+  const CGAL::Delaunay_triangulation_3<K> dt(pts.begin(), pts.end());
+  if (dt.dimension() < 3) return {};
   Mesh hull;
-  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  CGAL::convex_hull_3_to_face_graph(dt, hull);
   TriangleMesh out;
   std::map<Mesh::Vertex_index, int> index;
   for (auto v : hull.vertices()) {

@@ -43,8 +43,8 @@ class ExactMesh {
 bool holds_component(const ExactMesh& solid, const TriangleMesh& other);
 bool holds_component(const TriangleMesh& solid, const TriangleMesh& other);
 
-/// The convex hull of `points` as a closed, outward-oriented triangle mesh (CGAL quickhull).
-/// @pre at least 4 points not all in one plane.
+/// The convex hull of `points` as a closed, outward-oriented triangle mesh. Its vertices are input points: every
+/// extreme point, and possibly points that lie on the hull's faces. Empty when the points lie in one plane.
 TriangleMesh convex_hull(const std::vector<Vec3>& points);
 
 /// Exact intersection of two meshes given in one frame, containment included for closed ones; for small

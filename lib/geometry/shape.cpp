@@ -1,5 +1,6 @@
 #include "geometry/shape.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -16,14 +17,16 @@ Aabb TriangleMesh::bounds() const {
 
 bool TriangleMesh::is_closed() const {
   if (triangles.empty()) return false;
-  std::map<std::pair<int, int>, int> directed;  // directed edge -> count
+  // Every directed edge once, and its reverse once: the directed edges, sorted, hold no repeat, and each one's
+  // reverse is among them.
+  std::vector<std::pair<int, int>> directed;
+  directed.reserve(3 * triangles.size());
   for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) ++directed[{t[k], t[(k + 1) % 3]}];
-  for (const auto& [edge, count] : directed) {
-    if (count != 1) return false;
-    auto it = directed.find({edge.second, edge.first});
-    if (it == directed.end() || it->second != 1) return false;
-  }
+    for (int k = 0; k < 3; ++k) directed.emplace_back(t[k], t[(k + 1) % 3]);
+  std::sort(directed.begin(), directed.end());
+  if (std::adjacent_find(directed.begin(), directed.end()) != directed.end()) return false;
+  for (const auto& [a, b] : directed)
+    if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(b, a))) return false;
   return true;
 }
 

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include "collision/ray_caster.h"
+#include "core/parallel.h"
 #include "io/result_record.h"
 #include "metrics/path_metrics.h"
 #include "model/kinematics.h"
@@ -198,13 +198,7 @@ Image render_motion(const Problem& problem, const std::vector<Eigen::VectorXd>& 
                  img.rgb.data() + 3 * k * (settings.width + gap), stride);
   };
   // Frames on all cores; each frame's pixels depend only on its pose, so any thread count gives the same image.
-  const size_t threads = std::max<size_t>(1, std::min<size_t>(poses.size(), std::thread::hardware_concurrency()));
-  std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (size_t k = t; k < poses.size(); k += threads) render_pose(k);
-    });
-  for (auto& th : pool) th.join();
+  parallel_for(poses.size(), render_pose);
   return img;
 }
 

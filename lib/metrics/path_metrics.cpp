@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "collision/path_certificate.h"
+#include "core/parallel.h"
 
 namespace anthroplan {
 
@@ -45,6 +46,13 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
   const std::vector<int> effectors = end_effectors(world);
   std::vector<Vec3> previous(effectors.size());
   for (int l : effectors) m.end_effector_length_m.emplace_back(f.links()[l].name, 0.0);
+  // Clearance, the costly part, at every point on all cores (each point's value its own).
+  std::vector<double> clearance(n);
+  parallel_for(static_cast<size_t>(n), [&](size_t i) {
+    FigureState posed;
+    forward_kinematics(f, trajectory[i], posed);
+    clearance[i] = world.clearance(posed, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
+  });
   FigureState state;
   double clearance_sum = 0;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
@@ -55,7 +63,7 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
       if (i > 0) m.end_effector_length_m[e].second += (p - previous[e]).norm();
       previous[e] = p;
     }
-    const double c = world.clearance(state, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
+    const double c = clearance[i];
     m.min_clearance_m = std::min(m.min_clearance_m, c);
     clearance_sum += c;
   }

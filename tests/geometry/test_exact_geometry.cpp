@@ -85,5 +85,71 @@ TEST(ExactMesh, OpenMeshHasNoInside) {
   EXPECT_FALSE(s.intersects(box_at(Vec3(0.1, 0.1, 0.1), Vec3(0, 0, 0.06)), true));
 }
 
+TEST(TriangleMesh, ClosedNeedsEveryEdgeOnceEachWay) {
+  TriangleMesh box = box_at(Vec3(1, 1, 1), Vec3::Zero());
+  ASSERT_TRUE(box.is_closed());
+  TriangleMesh holed = box;
+  holed.triangles.pop_back();  // one triangle missing: three edges without their reverse
+  EXPECT_FALSE(holed.is_closed());
+  TriangleMesh doubled = box;
+  doubled.triangles.push_back(box.triangles.front());  // one triangle twice: its edges twice
+  EXPECT_FALSE(doubled.is_closed());
+  TriangleMesh flipped = box;
+  std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);  // one triangle inside out
+  EXPECT_FALSE(flipped.is_closed());
+  EXPECT_FALSE(TriangleMesh{}.is_closed());
+}
+
+/// Every point lies inside or on the hull (each face plane, with rounding slack).
+void expect_holds(const TriangleMesh& hull, const std::vector<Vec3>& points) {
+  for (const auto& t : hull.triangles) {
+    const Vec3 &a = hull.vertices[t[0]], &b = hull.vertices[t[1]], &c = hull.vertices[t[2]];
+    const Vec3 n = (b - a).cross(c - a).normalized();
+    for (const Vec3& p : points) ASSERT_LE(n.dot(p - a), 1e-12);
+  }
+}
+
+TEST(ConvexHull, APosedCylinderPrismIsItsOwnHull) {
+  // Many coplanar points (two caps, the sides' quads) in a tilted frame: the input on which CGAL 5.5's
+  // quickhull read freed memory. The hull is closed, holds every point, and keeps every corner.
+  Pose X = Pose::Identity();
+  X.linear() = (Eigen::AngleAxisd(-1.5707963, Vec3::UnitY()) * Eigen::AngleAxisd(1.5707963, Vec3::UnitX())).matrix();
+  X.translation() = Vec3(0.069, 0, 0.26);
+  const TriangleMesh prism = circumscribing_polyhedron(Shape::cylinder(0.06, 0.273)).transformed(X);
+  const TriangleMesh hull = convex_hull(prism.vertices);
+  EXPECT_TRUE(hull.is_closed());
+  EXPECT_TRUE(hull.is_convex());
+  expect_holds(hull, prism.vertices);
+  const Vec3 axis = X.linear() * Vec3::UnitZ();
+  for (const Vec3& v : prism.vertices) {
+    const Vec3 off = v - X.translation();
+    if ((off - off.dot(axis) * axis).norm() < 0.01) continue;  // a cap's centre: on a face, not a corner
+    bool kept = false;
+    for (const Vec3& h : hull.vertices) kept = kept || h == v;
+    EXPECT_TRUE(kept);
+  }
+  for (const Vec3& h : hull.vertices) {  // and its vertices are input points
+    bool input = false;
+    for (const Vec3& v : prism.vertices) input = input || h == v;
+    EXPECT_TRUE(input);
+  }
+}
+
+TEST(ConvexHull, RepeatedAndInteriorPointsAreNotCorners) {
+  std::vector<Vec3> points = box_at(Vec3(1, 2, 3), Vec3(0.5, 0, 0)).vertices;
+  const std::vector<Vec3> corners = points;
+  points.insert(points.end(), corners.begin(), corners.end());
+  points.push_back(Vec3(0.5, 0.1, 0.2));
+  const TriangleMesh hull = convex_hull(points);
+  EXPECT_TRUE(hull.is_closed());
+  EXPECT_EQ(hull.vertices.size(), 8u);
+  expect_holds(hull, points);
+}
+
+TEST(ConvexHull, PointsInOnePlaneHaveNoSolidHull) {
+  const std::vector<Vec3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 0}};
+  EXPECT_TRUE(convex_hull(flat).triangles.empty());
+}
+
 }  // namespace
 }  // namespace anthroplan
