@@ -29,6 +29,7 @@ test: build viewer
 
 bench: build
 	$(BUILD)/bench/anthroplan_bench --benchmark_min_time=0.5 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+	$(BUILD)/bench/anthroplan_cspace_bench
 	$(BUILD)/bench/anthroplan_planner_bench
 
 # A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; then its table,
