@@ -128,6 +128,13 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     auto& bp = body_points[links[l].body];
     bp.insert(bp.end(), points.begin(), points.end());
   }
+  body_single_link_.assign(figure.bodies().size(), -1);
+  for (size_t b = 0; b < figure.bodies().size(); ++b) {
+    int with_geometry = 0;
+    for (int l : figure.bodies()[b].links)
+      if (!links_[l].empty()) ++with_geometry, body_single_link_[b] = l;
+    if (with_geometry != 1) body_single_link_[b] = -1;
+  }
   body_bound_.resize(figure.bodies().size());
   for (size_t b = 0; b < body_points.size(); ++b)
     if (!body_points[b].empty()) body_bound_[b] = bounding_sphere(body_points[b]);
@@ -246,6 +253,8 @@ const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
 }
 
 const EnvironmentGeometry& CollisionWorld::body_field(int body) const {
+  // A body of one link with geometry has that link's shapes in the same frame: the link's field is its own.
+  if (body_single_link_[body] >= 0) return link_field(body_single_link_[body]);
   LinkField& f = body_fields_[body];
   std::call_once(f.once, [&] {
     std::vector<PlacedShape> shapes;
@@ -280,7 +289,7 @@ bool CollisionWorld::link_env_exact(const FigureState& state, int link, std::vec
     if (box_distance(piece.bounds, c) > g.bound_B.radius) continue;
     if (posed.empty()) posed = g.posed(X_WB);
     for (size_t k = 0; k < posed.size(); ++k)
-      if (piece.exact->intersects(posed[k], g.closed[k])) {
+      if (piece.exact().intersects(posed[k], g.closed[k])) {
         hit = true;
         if (!contacts) return true;
         contacts->push_back({link, -1, piece.obstacle});
@@ -675,7 +684,7 @@ double CollisionWorld::link_clearance_exact(const FigureState& state, int link) 
   const auto posed = g.posed(state.X_WB[figure_.links()[link].body]);
   double best = kInf;
   for (const ObstaclePiece& piece : env_->pieces())
-    for (size_t k = 0; k < posed.size(); ++k) best = std::min(best, piece.exact->distance(posed[k], g.closed[k]));
+    for (size_t k = 0; k < posed.size(); ++k) best = std::min(best, piece.exact().distance(posed[k], g.closed[k]));
   return best;
 }
 

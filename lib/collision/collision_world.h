@@ -216,6 +216,7 @@ class CollisionWorld {
   std::vector<LinkGeometry> links_;          // per figure link (empty geometry for links without shapes)
   std::unique_ptr<LinkField[]> link_fields_; // per figure link
   std::unique_ptr<LinkField[]> body_fields_; // per body
+  std::vector<int> body_single_link_;         // per body: its one link with geometry (its field serves), or -1
   std::vector<Sphere> body_bound_;           // per body, in the body frame, over its links' covers
   std::vector<std::vector<char>> link_obstacle_allowed_;  // per link, per obstacle
   std::vector<char> link_has_allowed_obstacle_;

@@ -45,7 +45,7 @@ bool piece_contains(const ObstaclePiece& piece, const Vec3& p) {
       if (pl.head<3>().dot(p) - pl[3] > 1e-12) return false;
     return true;
   }
-  return piece.exact->closed() && piece.exact->contains(p);
+  return piece.exact().closed() && piece.exact().contains(p);
 }
 
 /// Outward face planes (n, d: n·p <= d inside) of a convex mesh.
@@ -210,8 +210,9 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
       ObstaclePiece piece;
       piece.obstacle = static_cast<int>(o);
       piece.mesh_W = circumscribing_polyhedron(s.shape).transformed(s.X_FS);
-      piece.exact = std::make_unique<ExactMesh>(piece.mesh_W);
-      piece.convex = piece.exact->closed() && piece.mesh_W.is_convex();
+      // (A convex mesh in the sense of is_convex, every edge paired and every vertex behind every face, bounds
+      // a solid: the exact mesh would call it closed.)
+      piece.convex = piece.mesh_W.is_convex();
       if (piece.convex) piece.planes = face_planes(piece.mesh_W);
       piece.bounds = piece.mesh_W.bounds();
       piece.box_centre = s.X_FS.translation();

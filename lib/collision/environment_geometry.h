@@ -24,8 +24,13 @@ struct DistanceFieldSettings {
 struct ObstaclePiece {
   int obstacle = -1;                ///< index into Environment::obstacles
   TriangleMesh mesh_W;
-  std::unique_ptr<ExactMesh> exact;
-  bool convex = false;              ///< closed and convex: the inside test is a plane test
+  /// The exact (CGAL) form of mesh_W, built on first use (thread-safe): most pieces of a link's or a body's
+  /// own field are never asked an exact question.
+  const ExactMesh& exact() const {
+    std::call_once(*exact_once_, [this] { exact_ = std::make_unique<ExactMesh>(mesh_W); });
+    return *exact_;
+  }
+  bool convex = false;              ///< closed and convex (TriangleMesh::is_convex): the inside test is a plane test
   std::vector<Eigen::Vector4d> planes;  ///< outward face planes n·p <= d of a convex piece (n, d)
   Aabb bounds;
   /// A box or a cylinder primitive: distances to it are computed in closed form. Frame: centre and axes (as
@@ -38,6 +43,10 @@ struct ObstaclePiece {
   Eigen::Matrix3d box_axes = Eigen::Matrix3d::Identity();
   Vec3 box_half = Vec3::Zero();
   double prism_apothem = 0.0, prism_half_side = 0.0, prism_half_length = 0.0;
+
+ private:
+  std::unique_ptr<std::once_flag> exact_once_ = std::make_unique<std::once_flag>();
+  mutable std::unique_ptr<ExactMesh> exact_;
 };
 
 class EnvironmentGeometry {

@@ -33,8 +33,8 @@ double exact_signed_distance(const EnvironmentGeometry& geometry, const Vec3& p)
   double d = 1e300;
   bool in = false;
   for (const ObstaclePiece& piece : geometry.pieces()) {
-    d = std::min(d, piece.exact->surface_distance(p));
-    in = in || piece.exact->contains(p);
+    d = std::min(d, piece.exact().surface_distance(p));
+    in = in || piece.exact().contains(p);
   }
   return in ? -d : d;
 }

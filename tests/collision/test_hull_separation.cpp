@@ -119,10 +119,10 @@ TEST(PieceSignedDistance, MatchesTheExactSurfaceDistanceAndTheInsideTest) {
       const ObstaclePiece& piece = geometry.pieces()[k];
       Vec3 closest;
       const double d = geometry.piece_signed_distance(k, p, &closest);
-      const bool in = piece.exact->contains(p);
+      const bool in = piece.exact().contains(p);
       inside += in;
       EXPECT_EQ(d < 0, in) << "piece " << k << " point " << p.transpose();
-      EXPECT_NEAR(std::abs(d), piece.exact->surface_distance(p), 1e-9);
+      EXPECT_NEAR(std::abs(d), piece.exact().surface_distance(p), 1e-9);
       EXPECT_NEAR((closest - p).norm(), std::abs(d), 1e-9);
     }
   }

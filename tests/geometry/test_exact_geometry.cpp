@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
 #include "geometry/exact_geometry.h"
 
 namespace anthroplan {
@@ -149,6 +150,28 @@ TEST(ConvexHull, RepeatedAndInteriorPointsAreNotCorners) {
 TEST(ConvexHull, PointsInOnePlaneHaveNoSolidHull) {
   const std::vector<Vec3> flat = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0.5, 0.5, 0}};
   EXPECT_TRUE(convex_hull(flat).triangles.empty());
+}
+
+TEST(ExactMesh, EveryConvexMeshBoundsASolid) {
+  // EnvironmentGeometry takes is_convex() for "closed and convex" without building the exact mesh.
+  std::vector<TriangleMesh> meshes = {circumscribing_polyhedron(Shape::box(Vec3(0.1, 0.2, 0.3))),
+                                      circumscribing_polyhedron(Shape::cylinder(0.05, 0.4)),
+                                      circumscribing_polyhedron(Shape::sphere(0.1))};
+  Rng rng(11);
+  for (int k = 0; k < 200; ++k) {
+    std::vector<Vec3> points;
+    const int n = 4 + static_cast<int>(rng.uniform(0, 60));
+    for (int i = 0; i < n; ++i) points.emplace_back(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.01, 0.01) + (k % 2 ? 0 : rng.uniform(-1, 1)));
+    const TriangleMesh hull = convex_hull(points);
+    if (!hull.triangles.empty()) meshes.push_back(hull);
+  }
+  int convex = 0;
+  for (const TriangleMesh& m : meshes) {
+    if (!m.is_convex()) continue;
+    ++convex;
+    EXPECT_TRUE(ExactMesh(m).closed());
+  }
+  EXPECT_GE(convex, 150);
 }
 
 }  // namespace
