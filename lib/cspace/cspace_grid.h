@@ -58,9 +58,9 @@ class CspaceGrid {
   int64_t represented_cell(const std::vector<double>& point) const;
 
   /// Classifies every cell (the paper's full slices) on `threads` threads (0: all cores); the same map at any
-  /// thread count. With `block_free`, blocks of cells are first offered to it whole (halved until it says
-  /// free or the block is small), so that open space is settled without testing each cell; the map is the
-  /// same as without it. Returns the number of cells classified.
+  /// thread count. With `block_free`, each block of up to 8 cells per axis is first offered to it whole (a
+  /// block it does not call free is tested cell by cell), so that open space is settled without testing each
+  /// cell; the map is the same as without it. Returns the number of cells classified.
   int64_t classify_all(const CellTest& forbidden, int threads, const BlockTest& block_free = nullptr);
   /// Classifies one cell now if it is not yet known (lazy evaluation); returns whether it is forbidden.
   bool forbidden(int64_t cell, const CellTest& test);
