@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -397,6 +398,31 @@ class Planner {
     return guessed;
   }
 
+  /// The queries group k checks, with or without lookahead (query_for), and their parts (see plan_groups):
+  /// by_parts, the group's own query, the rest, the rest split by the group's DOFs (split), and the rest
+  /// and split.moved split by the later DOFs the lookahead guesses move (alike_rest, alike_slice). They depend
+  /// on the group and the lookahead alone: built once per plan, on the group's first visit.
+  struct GroupQueries {
+    CollisionQuery query, own, rest;
+    QuerySplit split, alike_rest, alike_slice;
+  };
+  const GroupQueries& group_queries(int k, bool lookahead, bool linkage, bool by_parts) {
+    std::unique_ptr<GroupQueries>& slot = group_queries_[{k, lookahead}];
+    if (slot) return *slot;
+    slot = std::make_unique<GroupQueries>();
+    GroupQueries& q = *slot;
+    q.query = linkage ? *first_query_ : query_for(k, lookahead);
+    if (lookahead && by_parts) {
+      q.own = query_for(k, false);
+      q.rest = minus(q.query, q.own);
+      if (groups_[k].has_parameter) q.split = split_by_dofs(q.rest, groups_[k].dofs);
+      const std::vector<int> guessed = guessed_dofs(k);
+      q.alike_rest = split_by_dofs(q.rest, guessed);
+      if (q.split.unmoved_any) q.alike_slice = split_by_dofs(q.split.moved, guessed);
+    }
+    return q;
+  }
+
   void plan_groups(const GroupSearchSettings& base, PlanResult& r, Clock::time_point t0) {
     const int n = static_cast<int>(groups_.size());
     paths_.clear();
@@ -456,8 +482,10 @@ class Planner {
         from.push_back(problem_.start[d]);
         to.push_back(problem_.goal[d]);
       }
-      const CollisionQuery query = linkage ? *first_query_ : query_for(k, lookahead);
       const CollisionWorld& checker = linkage && proxy_world_ ? *proxy_world_ : world_;
+      const bool by_parts = &checker == &world_ && !linkage;
+      const GroupQueries& queries = group_queries(k, lookahead, linkage, by_parts);
+      const CollisionQuery& query = queries.query;
       const Eigen::VectorXd start = problem_.start;
       std::vector<char> later(figure_.dof_count(), 0);
       for (size_t j = k + 1; j < groups_.size(); ++j)
@@ -486,17 +514,13 @@ class Planner {
       // not move (other branches' later links) are checked once per slice of t: a slice where they collide
       // is forbidden whole, and a cell at a slice's t checks only what is left. Points that represent no
       // cell (the straight line's samples) check the whole query.
-      const bool by_parts = &checker == &world_ && !linkage;
-      const CollisionQuery own = lookahead && by_parts ? query_for(k, false) : CollisionQuery{};
-      const CollisionQuery& own_query = lookahead ? own : query;
-      const CollisionQuery rest = lookahead && by_parts ? minus(query, own) : CollisionQuery{};
+      const CollisionQuery& own_query = lookahead ? queries.own : query;
       std::vector<uint8_t>& own_verdict = own_verdicts[k];
       if (by_parts && own_verdict.empty()) own_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       std::vector<double> slice_t;
       std::vector<char> slice_blocked;
-      QuerySplit split;
+      const QuerySplit& split = queries.split;
       if (lookahead && by_parts && g.has_parameter) {
-        split = split_by_dofs(rest, g.dofs);
         if (split.unmoved_any) {
           const GridAxis& a = grid.axes()[0];
           for (int i = 0; i < a.cells; ++i) {
@@ -511,10 +535,9 @@ class Planner {
       }
       // What a cell checks beyond its own query (at a slice's t, what the slice left), split into the part
       // every guess poses alike (its verdict remembered per cell) and the part the guess moves.
-      const std::vector<int> guessed = lookahead && by_parts ? guessed_dofs(k) : std::vector<int>{};
-      const QuerySplit alike_rest = lookahead && by_parts ? split_by_dofs(rest, guessed) : QuerySplit{};
-      const QuerySplit alike_slice =
-          lookahead && by_parts && !slice_t.empty() ? split_by_dofs(split.moved, guessed) : QuerySplit{};
+      const QuerySplit& alike_rest = queries.alike_rest;
+      const QuerySplit no_split;
+      const QuerySplit& alike_slice = slice_t.empty() ? no_split : queries.alike_slice;
       std::vector<uint8_t>& alike_verdict = alike_verdicts[k];
       if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
       // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part
@@ -837,6 +860,8 @@ class Planner {
   std::vector<std::string> assumed_failures_;  ///< groups that took their straight-line motion, and why
   /// The first group's linkage (null: its own links), and the figure and world with a column, when it has one.
   std::unique_ptr<CollisionQuery> first_query_;
+  /// group_queries(), per group and lookahead.
+  std::map<std::pair<int, bool>, std::unique_ptr<GroupQueries>> group_queries_;
   std::unique_ptr<Figure> proxy_figure_;
   std::unique_ptr<CollisionWorld> proxy_world_;
   int resolution_ = 0;  ///< cells per axis of the current attempt
