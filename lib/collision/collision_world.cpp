@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <queue>
 #include <tuple>
 
@@ -130,10 +129,10 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
   }
   body_single_link_.assign(figure.bodies().size(), -1);
   for (size_t b = 0; b < figure.bodies().size(); ++b) {
-    int with_geometry = 0;
+    std::vector<int> with_geometry;
     for (int l : figure.bodies()[b].links)
-      if (!links_[l].empty()) ++with_geometry, body_single_link_[b] = l;
-    if (with_geometry != 1) body_single_link_[b] = -1;
+      if (!links_[l].empty()) with_geometry.push_back(l);
+    if (with_geometry.size() == 1) body_single_link_[b] = with_geometry[0];
   }
   body_bound_.resize(figure.bodies().size());
   for (size_t b = 0; b < body_points.size(); ++b)
