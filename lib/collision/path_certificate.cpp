@@ -153,7 +153,8 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   return !collided;
 }
 
-TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points) {
+TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points,
+                                         const std::vector<SegmentCertificate>& proven) {
   TrajectoryCertificate out;
   out.certified = !points.empty();
   out.continuous = true;
@@ -163,11 +164,17 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   // read off in order, as one thread would have: the first failing segment, and what the ones before it
   // say. The world's check count, too: the checks of segments past the first failing one are taken back.
   const size_t n = points.size() == 1 ? 1 : points.size() - 1;
+  const size_t known = std::min(n, proven.size());
   std::vector<SegmentCertificate> segment(n);
+  std::copy(proven.begin(), proven.begin() + static_cast<std::ptrdiff_t>(known), segment.begin());
   std::vector<uint64_t> checks(n, 0);
-  std::atomic<size_t> first_failure{n};
+  size_t first_known_failure = n;
+  for (size_t i = 0; i < known && first_known_failure == n; ++i)
+    if (!segment[i].free) first_known_failure = i;
+  std::atomic<size_t> first_failure{first_known_failure};
   auto work = [&](size_t from, size_t stride) {
     for (size_t i = from; i < n && i < first_failure.load(std::memory_order_relaxed); i += stride) {
+      if (i < known) continue;
       const Eigen::VectorXd& a = points[i];
       const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
       const uint64_t before = CollisionWorld::thread_checks();
@@ -185,7 +192,7 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   // about as much as a few checks).
   constexpr double kStepsForTwoThreads = 256;
   double steps = 0;
-  for (size_t i = 0; i + 1 < points.size(); ++i)
+  for (size_t i = known; i + 1 < points.size(); ++i)
     steps += (points[i + 1] - points[i]).cwiseAbs().maxCoeff() / certifier.discrete_step();
   if (std::thread::hardware_concurrency() > 1 && n >= 2 && steps >= kStepsForTwoThreads)
     run_beside([&] { work(1, 2); }, [&] { work(0, 2); });
@@ -195,11 +202,15 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
   uint64_t ahead = 0;
   for (size_t i = failed + 1; i < n; ++i) ahead += checks[i];
   certifier.world().discount_checks(ahead);
+  out.segments.reserve(std::min(n, failed));
   for (size_t i = 0; i < n; ++i) {
     const SegmentCertificate& s = segment[i];
     out.continuous = out.continuous && s.continuous;
     out.max_discrete_step = std::max(out.max_discrete_step, s.max_discrete_step);
-    if (s.free) continue;
+    if (s.free) {
+      out.segments.push_back(s);
+      continue;
+    }
     const Eigen::VectorXd& a = points[i];
     const Eigen::VectorXd& b = points.size() == 1 ? points[i] : points[i + 1];
     out.certified = false;

@@ -60,11 +60,16 @@ struct TrajectoryCertificate {
   int failed_segment = -1;        ///< first segment found in collision
   double collision_at = -1.0;     ///< where along it, in [0, 1]
   std::string contact;            ///< the colliding pair there, as CollisionWorld::describe says
+  /// Each segment's certificate, in order, up to the first failing one (excluded): all when certified.
+  std::vector<SegmentCertificate> segments;
 };
 
 /// Certifies consecutive points of a trajectory joined by straight joint-space segments, stopping at the
-/// first collision.
-TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points);
+/// first collision. `proven` holds the certificates of its first segments, taken as they are (a segment's
+/// certificate depends on its two ends alone: the caller passes those of an earlier certificate of the same
+/// segments, e.g. before a repair that left them); the result is the one a check of every segment gives.
+TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& points,
+                                         const std::vector<SegmentCertificate>& proven = {});
 
 /// The joint-space length of a path of straight segments: the sum of the Euclidean norms of its steps (rad,
 /// translations in m).

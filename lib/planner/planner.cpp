@@ -832,12 +832,17 @@ class Planner {
       const std::string failure = "segment " + std::to_string(c.failed_segment) + " of " +
                                   std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
       // Local windows first; then, as a last resort, the whole trajectory in the whole joint range.
+      const std::vector<Eigen::VectorXd> before = r.trajectory;
       if (!repair_segment(certifier, r.trajectory, c.failed_segment, active, repair, rng) &&
           !repair_segment(certifier, r.trajectory, c.failed_segment, active, last_resort, rng))
         break;
       ++r.repairs;
       if (settings_.progress) settings_.progress("certificate failed at " + failure + "; repaired locally");
-      c = certify_trajectory(certifier, r.trajectory);
+      // The segments before the first point the repair moved are those certified free before it.
+      size_t same = 0;
+      while (same < before.size() && same < r.trajectory.size() && before[same] == r.trajectory[same]) ++same;
+      c.segments.resize(std::min(c.segments.size(), same > 0 ? same - 1 : 0));
+      c = certify_trajectory(certifier, r.trajectory, c.segments);
     }
     r.certified = c.certified;
     r.certified_continuous = c.certified && c.continuous;

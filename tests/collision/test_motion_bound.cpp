@@ -359,6 +359,25 @@ TEST(PathCertifier, ATrajectorysCertificateIsWhatItsSegmentsSayInOrder) {
     EXPECT_EQ(c.certified, first < 0);
     EXPECT_EQ(c.continuous, first < 0 && continuous);
     EXPECT_EQ(c.max_discrete_step, step);
+    EXPECT_EQ(c.segments.size(), static_cast<size_t>(first < 0 ? points.size() - 1 : first));
+    // With its first segments' certificates given, the same certificate, without checking those again.
+    const size_t given = c.segments.size() / 2;
+    const std::vector<SegmentCertificate> proven(c.segments.begin(), c.segments.begin() + static_cast<long>(given));
+    const uint64_t checks = world.checks();
+    const TrajectoryCertificate again = certify_trajectory(certifier, points, proven);
+    const uint64_t rechecks = world.checks() - checks;
+    EXPECT_EQ(again.certified, c.certified);
+    EXPECT_EQ(again.failed_segment, c.failed_segment);
+    EXPECT_EQ(again.collision_at, c.collision_at);
+    EXPECT_EQ(again.continuous, c.continuous);
+    EXPECT_EQ(again.max_discrete_step, c.max_discrete_step);
+    EXPECT_EQ(again.contact, c.contact);
+    EXPECT_EQ(again.segments.size(), c.segments.size());
+    if (given > 0) {
+      const uint64_t before = world.checks();
+      certify_trajectory(certifier, points);
+      EXPECT_LT(rechecks, world.checks() - before);
+    }
   }
 }
 
