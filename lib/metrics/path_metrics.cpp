@@ -46,20 +46,21 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
   const std::vector<int> effectors = end_effectors(world);
   std::vector<Vec3> previous(effectors.size());
   for (int l : effectors) m.end_effector_length_m.emplace_back(f.links()[l].name, 0.0);
-  // Clearance, the costly part, at every point on all cores (each point's value its own).
+  // Per point, on all cores (each point's values its own): the clearance, the costly part, and where the end
+  // effectors are.
   std::vector<double> clearance(n);
+  std::vector<std::vector<Vec3>> effector_at(n, std::vector<Vec3>(effectors.size()));
   parallel_for(static_cast<size_t>(n), [&](size_t i) {
     FigureState posed;
     forward_kinematics(f, trajectory[i], posed);
     clearance[i] = world.clearance(posed, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
+    for (size_t e = 0; e < effectors.size(); ++e) effector_at[i][e] = link_pose(f, posed, effectors[e]).translation();
   });
-  FigureState state;
   double clearance_sum = 0;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
-    forward_kinematics(f, trajectory[i], state);
     for (size_t e = 0; e < effectors.size(); ++e) {
-      const Vec3 p = link_pose(f, state, effectors[e]).translation();
+      const Vec3& p = effector_at[i][e];
       if (i > 0) m.end_effector_length_m[e].second += (p - previous[e]).norm();
       previous[e] = p;
     }

@@ -398,12 +398,12 @@ class Planner {
     return guessed;
   }
 
-  /// The queries group k checks, with or without lookahead (query_for), and their parts (see plan_groups):
-  /// by_parts, the group's own query, the rest, the rest split by the group's DOFs (split), and the rest
+  /// The queries group k checks, with or without lookahead (query_for), and, when checked by parts (see
+  /// plan_groups), their parts: the group's own query; the rest split by the group's DOFs (split); the rest
   /// and split.moved split by the later DOFs the lookahead guesses move (alike_rest, alike_slice). They depend
   /// on the group and the lookahead alone: built once per plan, on the group's first visit.
   struct GroupQueries {
-    CollisionQuery query, own, rest;
+    CollisionQuery query, own;
     QuerySplit split, alike_rest, alike_slice;
   };
   const GroupQueries& group_queries(int k, bool lookahead, bool linkage, bool by_parts) {
@@ -414,10 +414,10 @@ class Planner {
     q.query = linkage ? *first_query_ : query_for(k, lookahead);
     if (lookahead && by_parts) {
       q.own = query_for(k, false);
-      q.rest = minus(q.query, q.own);
-      if (groups_[k].has_parameter) q.split = split_by_dofs(q.rest, groups_[k].dofs);
+      const CollisionQuery rest = minus(q.query, q.own);
+      if (groups_[k].has_parameter) q.split = split_by_dofs(rest, groups_[k].dofs);
       const std::vector<int> guessed = guessed_dofs(k);
-      q.alike_rest = split_by_dofs(q.rest, guessed);
+      q.alike_rest = split_by_dofs(rest, guessed);
       if (q.split.unmoved_any) q.alike_slice = split_by_dofs(q.split.moved, guessed);
     }
     return q;
