@@ -45,6 +45,7 @@ const char* kHelp =
     "                             least 2,048 cells); 0: no budget (default 0)\n"
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
+    "  --repair-budget N          local repairs of one trajectory before the planner re-plans (default 32)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
     "  --direct-first on|off      first offer the straight start-goal motion to the certificate; when it\n"
     "                             passes, no group is searched (default on; off: the paper's groups alone)\n"
@@ -136,6 +137,10 @@ int plan_command(const std::vector<std::string>& args) {
           throw std::invalid_argument("--lookahead-budget expects a fraction in [0, 1]");
       }
       else if (a == "--repair") settings.repair = on_off(a, value());
+      else if (a == "--repair-budget") {
+        settings.repair_budget = option_int(a, value());
+        if (settings.repair_budget < 0) throw std::invalid_argument("--repair-budget must be >= 0");
+      }
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
       else if (a == "--direct-first") settings.direct_first = on_off(a, value());
       else if (a == "--backtracks") settings.backtrack_budget = option_int(a, value());

@@ -70,6 +70,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("lookahead").value(settings.lookahead);
   j.key("lookahead_budget").value(settings.lookahead_cell_fraction);
   j.key("repair").value(settings.repair);
+  j.key("repair_budget").value(settings.repair_budget);  // beyond FORMATS.md
   j.key("block_classification").value(settings.block_classification);
   j.key("direct_first").value(settings.direct_first);
   j.key("playback_step").value(settings.playback_step);

@@ -828,7 +828,7 @@ class Planner {
     last_resort.box_margin = 1e9;  // clamped to the joint limits
     last_resort.iterations = 5000;
     TrajectoryCertificate c = certify_trajectory(certifier, r.trajectory);
-    for (int attempt = 0; settings_.repair && !c.certified && attempt < 8; ++attempt) {
+    for (int attempt = 0; settings_.repair && !c.certified && attempt < settings_.repair_budget; ++attempt) {
       const std::string failure = "segment " + std::to_string(c.failed_segment) + " of " +
                                   std::to_string(r.trajectory.size() - 1) + (c.contact.empty() ? "" : ": " + c.contact);
       // Local windows first; then, as a last resort, the whole trajectory in the whole joint range.

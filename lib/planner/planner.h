@@ -56,6 +56,11 @@ struct PlannerSettings {
   /// motion, and the certificate's local repair (local_repair.h) fixes the collisions of the whole-body
   /// trajectory; without it such a problem is unsolved.
   bool repair = true;
+  /// Local repairs of one trajectory's certificate failures, at most, before the planner re-plans (with more
+  /// clearance, then finer grids). A grasp's approach that skims an object fails its certificate at many
+  /// places along the stretch, each repaired in a small window: MotionBenchMaker bookshelf easy 1-100 with
+  /// the region search needed up to 18 (at 8, ten of them re-planned, on grids of up to 72^3 cells).
+  int repair_budget = 32;
   /// Beyond the paper: before any group is searched, the straight joint-space motion from start to goal is
   /// offered to the certificate; when it passes, it is the plan (no grid is built). Off: the groups always
   /// plan (the paper's algorithm alone).

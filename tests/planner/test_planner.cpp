@@ -176,9 +176,11 @@ TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   EXPECT_FALSE(without.failure_reason.empty());
 }
 
-TEST(Planner, AGraspTheRepairCannotFixIsReplannedOnFinerGrids) {
+TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   // MotionBenchMaker bookshelf easy 0052: the left gripper's goal is millimetres from a can. The groups' path
-  // fails its certificate there, and neither local repair nor more clearance fixes it; the finer grids do.
+  // fails its certificate at nine places along the approach. With the default repair budget each is repaired
+  // locally; with a budget of 8 the planner re-plans, and neither more clearance nor local repair fixes the
+  // new path, but the finer grids do.
   FigureSource fs;
   fs.urdf_path = test::kBaxterMbmUrdf;
   fs.srdf_path = test::kBaxterSrdf;
@@ -190,14 +192,24 @@ TEST(Planner, AGraspTheRepairCannotFixIsReplannedOnFinerGrids) {
   s.time_limit_s = 30;
   std::vector<std::string> lines;
   s.progress = [&](const std::string& line) { lines.push_back(line); };
+  auto replanned_at = [&](const std::string& what) {
+    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  const PlanResult repaired = plan(p, s);
+  ASSERT_EQ(repaired.status, "solved") << repaired.failure_reason;
+  EXPECT_TRUE(repaired.certified);
+  EXPECT_GT(repaired.repairs, 8);
+  EXPECT_LE(repaired.repairs, s.repair_budget);
+  EXPECT_FALSE(replanned_at("re-planning"));
+
+  lines.clear();
+  s.repair_budget = 8;
   const PlanResult r = plan(p, s);
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   EXPECT_TRUE(r.certified);
   EXPECT_EQ(r.trajectory.front(), p.start);
   EXPECT_EQ(r.trajectory.back(), p.goal);
-  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& l) {
-    return l.find("re-planning with clearance 4, 48 cells per axis") != std::string::npos;
-  }));
+  EXPECT_TRUE(replanned_at("re-planning with clearance 4, 48 cells per axis"));
 }
 
 TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {
