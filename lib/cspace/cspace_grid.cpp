@@ -17,7 +17,7 @@ CspaceGrid::CspaceGrid(std::vector<GridAxis> axes) : axes_(std::move(axes)) {
     stride_[a] = count_;
     count_ *= axes_[a].cells;
   }
-  state_.assign(count_, 0);
+  state_.reset(static_cast<size_t>(count_));
 }
 
 std::vector<int> CspaceGrid::coords(int64_t cell) const {
@@ -120,6 +120,7 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockT
   int64_t n = 0;
   for (const Counts& c : counts) {
     n += c.cells;
+    free_ += c.free;
     cell_tests_ += c.cell_tests;
     block_tests_ += c.block_tests;
   }
@@ -171,6 +172,7 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
         if (state_[k] == 0) {
           state_[k] = 1;
           ++counts.cells;
+          ++counts.free;
         }
       });
       return;
@@ -184,6 +186,7 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
     if (state_[k] != 0) return;
     centre(k, point);
     state_[k] = test(point) ? 2 : 1;
+    counts.free += state_[k] == 1;
     ++counts.cells;
     ++counts.cell_tests;
   });
@@ -194,6 +197,7 @@ bool CspaceGrid::forbidden(int64_t cell, const CellTest& test) {
     thread_local std::vector<double> point;  // reused: no allocation per cell
     centre(cell, point);
     state_[cell] = test(point) ? 2 : 1;
+    free_ += state_[cell] == 1;
     ++classified_;
     ++cell_tests_;
   }
@@ -201,12 +205,7 @@ bool CspaceGrid::forbidden(int64_t cell, const CellTest& test) {
 }
 
 double CspaceGrid::free_fraction() const {
-  int64_t known = 0, free = 0;
-  for (uint8_t s : state_) {
-    known += s != 0;
-    free += s == 1;
-  }
-  return known ? static_cast<double>(free) / known : 0.0;
+  return classified_ ? static_cast<double>(free_) / static_cast<double>(classified_) : 0.0;
 }
 
 namespace {

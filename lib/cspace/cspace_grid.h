@@ -8,6 +8,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/zeroed_array.h"
+
 namespace anthroplan {
 
 struct GridAxis {
@@ -83,10 +85,10 @@ class CspaceGrid {
   std::vector<GridAxis> axes_;
   std::vector<int64_t> stride_;
   int64_t count_ = 1;
-  std::vector<uint8_t> state_;
-  int64_t classified_ = 0;
+  ZeroedArray<uint8_t> state_;  // a search that classifies few cells touches few pages of a large grid
+  int64_t classified_ = 0, free_ = 0;
   int64_t cell_tests_ = 0, block_tests_ = 0;
-  struct Counts { int64_t cells = 0, cell_tests = 0, block_tests = 0; };
+  struct Counts { int64_t cells = 0, free = 0, cell_tests = 0, block_tests = 0; };
   void classify_block(std::vector<int> lo, std::vector<int> hi, const CellTest& test, const BlockTest& block_free,
                       Counts& counts);
   std::vector<double> edt_sq_;

@@ -1,6 +1,7 @@
 #include "cspace/group_search.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,8 @@
 #include <queue>
 #include <sstream>
 #include <tuple>
+
+#include "core/zeroed_array.h"
 
 namespace anthroplan {
 
@@ -117,17 +120,21 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
                                 StepCost step_cost) {
   if (start == goal) return {start};
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  // A cell's cost from a side's end is kept as its bits xor those of +inf, so that the zero bits of a fresh
+  // array read as +inf (not reached) and the array need not be filled (core/zeroed_array.h).
+  static constexpr uint64_t kInfBits = std::bit_cast<uint64_t>(std::numeric_limits<double>::infinity());
   struct Side {
     std::vector<int> target;
-    std::vector<double>& g;       // per cell: cost from this side's end (+inf: not reached)
-    std::vector<int64_t>& parent;
-    std::vector<int64_t> touched;  // cells whose g was set (reset to +inf when the search ends)
+    ZeroedArray<uint64_t>& g_bits;  // per cell: cost from this side's end, xor kInfBits
+    ZeroedArray<int64_t>& parent;   // per reached cell
+    std::vector<int64_t> touched;   // cells whose g was set (reset to +inf when the search ends)
     using Entry = std::tuple<double, double, int64_t>;  // f, -g (prefer deeper), cell
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     int direction;  // +1 forward, -1 backward (for the temporal constraint)
+    double g(int64_t c) const { return std::bit_cast<double>(g_bits[c] ^ kInfBits); }
     void set(int64_t c, double gc, int64_t from) {
-      if (g[c] == std::numeric_limits<double>::infinity()) touched.push_back(c);
-      g[c] = gc;
+      if (g_bits[c] == 0) touched.push_back(c);
+      g_bits[c] = std::bit_cast<uint64_t>(gc) ^ kInfBits;
       parent[c] = from;
     }
   };
@@ -139,13 +146,13 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   };
   // The per-cell arrays are this thread's, reused from search to search and left all +inf after each: a
   // search touches few of a large grid's cells, and filling fresh arrays would cost more than the search.
-  thread_local std::vector<double> g_fwd, g_bwd;
-  thread_local std::vector<int64_t> parent_fwd, parent_bwd;
+  thread_local ZeroedArray<uint64_t> g_fwd, g_bwd;
+  thread_local ZeroedArray<int64_t> parent_fwd, parent_bwd;
   const size_t n = static_cast<size_t>(grid.cell_count());
   for (auto* g : {&g_fwd, &g_bwd})
-    if (g->size() < n) g->resize(n, kInf);
+    if (g->size() < n) g->reset(n);
   for (auto* p : {&parent_fwd, &parent_bwd})
-    if (p->size() < n) p->resize(n, -1);
+    if (p->size() < n) p->reset(n);
   Side fwd{grid.coords(goal), g_fwd, parent_fwd, {}, {}, +1};
   Side bwd{grid.coords(start), g_bwd, parent_bwd, {}, {}, -1};
   struct Reset {
@@ -153,7 +160,7 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
     Side& b;
     ~Reset() {
       for (Side* side : {&a, &b})
-        for (int64_t c : side->touched) side->g[c] = std::numeric_limits<double>::infinity();
+        for (int64_t c : side->touched) side->g_bits[c] = 0;
     }
   } reset{fwd, bwd};
   fwd.set(start, 0, -1);
@@ -166,7 +173,7 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   auto top_f = [](Side& side) {  // least f among live entries (stale ones dropped)
     while (!side.open.empty()) {
       const auto [f, neg_g, c] = side.open.top();
-      if (-neg_g <= side.g[c]) return f;
+      if (-neg_g <= side.g(c)) return f;
       side.open.pop();
     }
     return kInf;
@@ -185,11 +192,11 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
       const bool end = m == start || m == goal;
       if (!end && !allowed(m)) continue;
       const double gm = gc + step_cost(side.direction > 0 ? m : c);
-      if (gm >= side.g[m]) continue;
+      if (gm >= side.g(m)) continue;
       side.set(m, gm, c);
       side.open.emplace(gm + h(side, m), -gm, m);
-      if (other.g[m] < kInf && gm + other.g[m] < best) {
-        best = gm + other.g[m];
+      if (const double gr = other.g(m); gr < kInf && gm + gr < best) {
+        best = gm + gr;
         meet = m;
       }
     }

@@ -1,5 +1,6 @@
 #include "planner/planner.h"
 
+#include "core/zeroed_array.h"
 #include "collision/path_certificate.h"
 #include "planner/local_repair.h"
 
@@ -441,10 +442,10 @@ class Planner {
     // Per group, each cell's verdict for the group's own query (query_for(k, false): 0 unknown, 1 free, 2
     // forbidden), shared by its lookahead guesses and its variants: it holds while the earlier groups'
     // paths stay, so it is cleared whenever the group is reached from the one before.
-    std::vector<std::vector<uint8_t>> own_verdicts(n);
+    std::vector<ZeroedArray<uint8_t>> own_verdicts(n);
     // The same for the lookahead's links that no later joint with a motion of its own moves (start != goal):
     // those are posed alike in every lookahead guess, so their verdict is shared by the guesses.
-    std::vector<std::vector<uint8_t>> alike_verdicts(n);
+    std::vector<ZeroedArray<uint8_t>> alike_verdicts(n);
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -515,8 +516,8 @@ class Planner {
       // is forbidden whole, and a cell at a slice's t checks only what is left. Points that represent no
       // cell (the straight line's samples) check the whole query.
       const CollisionQuery& own_query = lookahead ? queries.own : query;
-      std::vector<uint8_t>& own_verdict = own_verdicts[k];
-      if (by_parts && own_verdict.empty()) own_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
+      ZeroedArray<uint8_t>& own_verdict = own_verdicts[k];
+      if (by_parts && own_verdict.empty()) own_verdict.reset(static_cast<size_t>(grid.cell_count()));
       std::vector<double> slice_t;
       std::vector<char> slice_blocked;
       const QuerySplit& split = queries.split;
@@ -538,8 +539,8 @@ class Planner {
       const QuerySplit& alike_rest = queries.alike_rest;
       const QuerySplit no_split;
       const QuerySplit& alike_slice = slice_t.empty() ? no_split : queries.alike_slice;
-      std::vector<uint8_t>& alike_verdict = alike_verdicts[k];
-      if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.assign(static_cast<size_t>(grid.cell_count()), 0);
+      ZeroedArray<uint8_t>& alike_verdict = alike_verdicts[k];
+      if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.reset(static_cast<size_t>(grid.cell_count()));
       // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part
       // this guess moves and the slices it blocks): each verdict remembered per cell.
       auto cell_forbidden = [&](const std::vector<double>& p, bool whole) {
@@ -716,8 +717,8 @@ class Planner {
         ++k;
         if (k < n) {
           variant[k] = pose_mode[k] = 0;
-          own_verdicts[k].clear();
-          alike_verdicts[k].clear();
+          own_verdicts[k].reset(0);
+          alike_verdicts[k].reset(0);
         }
         continue;
       }
