@@ -200,6 +200,9 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
     if (groups.empty() || groups.back().link != e.a) groups.push_back({e.a, {}});
     groups.back().others.push_back(e.b);
   }
+  for (const auto& bp : q.body_pairs_) q.pair_bodies_.insert(q.pair_bodies_.end(), {bp.moving, bp.other});
+  std::sort(q.pair_bodies_.begin(), q.pair_bodies_.end());
+  q.pair_bodies_.erase(std::unique(q.pair_bodies_.begin(), q.pair_bodies_.end()), q.pair_bodies_.end());
   return q;
 }
 
@@ -354,10 +357,13 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
 }
 
 bool CollisionWorld::link_pair_conservative(const FigureState& state, int a, int b) const {
+  return bounds_apart(state, a, b) || link_pair_covers_clear(state, a, b);
+}
+
+bool CollisionWorld::link_pair_covers_clear(const FigureState& state, int a, int b) const {
   const LinkGeometry &ga = links_[a], &gb = links_[b];
   const Pose& X_WA = state.X_WB[figure_.links()[a].body];
   const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-  if (bounds_apart(state, a, b)) return true;
   // The smaller link's spheres against the larger link's own distance field, in the larger link's body frame.
   const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
   const int large = a_small ? b : a;
@@ -460,20 +466,29 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
       return true;
     }
   }
+  // Each body's bound, posed once: a body takes part in several body pairs.
+  thread_local std::vector<Vec3> bound_centre_W;
+  if (bound_centre_W.size() < body_bound_.size()) bound_centre_W.resize(body_bound_.size());
+  for (int b : query.pair_bodies_) bound_centre_W[b] = transform_point(state.X_WB[b], body_bound_[b].center);
   for (const auto& bp : query.body_pairs_) {
-    const Sphere &sm = body_bound_[bp.moving], &so = body_bound_[bp.other];
+    const double reach = body_bound_[bp.moving].radius + body_bound_[bp.other].radius;
+    if ((bound_centre_W[bp.moving] - bound_centre_W[bp.other]).squaredNorm() > reach * reach) continue;
     const Pose& X_WM = state.X_WB[bp.moving];
     const Pose& X_WO = state.X_WB[bp.other];
-    if ((transform_point(X_WM, sm.center) - transform_point(X_WO, so.center)).squaredNorm() >
-        (sm.radius + so.radius) * (sm.radius + so.radius))
-      continue;
     const Pose X_OM = relative_pose(X_WO, X_WM);
     const EnvironmentGeometry& other_field = body_field(bp.other);
     for (const auto& group : bp.groups) {
       const Sphere& lb = links_[group.link].bound_B;
+      const Vec3 lb_W = transform_point(X_WM, lb.center);  // as bounds_apart poses it, once for the group
+      // Apart from the other body's bound (cheaper than its field, which holds more).
+      const double to_body = lb.radius + body_bound_[bp.other].radius;
+      if ((lb_W - bound_centre_W[bp.other]).squaredNorm() > to_body * to_body) continue;
       if (other_field.clear_of(transform_point(X_OM, lb.center), lb.radius)) continue;
       for (int b : group.others) {
-        if (link_pair_conservative(state, group.link, b)) continue;
+        const Sphere& ob = links_[b].bound_B;
+        const double r = lb.radius + ob.radius;
+        if ((lb_W - transform_point(X_WO, ob.center)).squaredNorm() > r * r) continue;  // bounds_apart
+        if (link_pair_covers_clear(state, group.link, b)) continue;
         if (fallback && (link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link))) return true;
         const HullRelation hull = link_pair_hull_relation(state, group.link, b);
         if (hull == HullRelation::apart) continue;

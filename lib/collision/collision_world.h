@@ -46,6 +46,7 @@ class CollisionQuery {
   struct BodyPair { int moving, other; std::vector<LinkGroup> groups; };
   std::vector<BodyCheck> env_bodies_;
   std::vector<BodyPair> body_pairs_;
+  std::vector<int> pair_bodies_;  // the bodies of body_pairs_, ascending, each once
 };
 
 /// One colliding pair: a link and an obstacle (link_b = -1), or two links (obstacle = -1).
@@ -196,6 +197,8 @@ class CollisionWorld {
   /// vertices stay outside of while they move by the margins.
   bool link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
+  /// link_pair_conservative's test after the bounds: the smaller link's sphere cover against the larger's field.
+  bool link_pair_covers_clear(const FigureState& state, int a, int b) const;
   /// The two links' convex hulls (collision/hull_separation.h): apart (a plane separates them), overlap
   /// (only when both links are convex: a collision), or unknown.
   HullRelation link_pair_hull_relation(const FigureState& state, int a, int b) const;
