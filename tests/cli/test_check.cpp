@@ -103,8 +103,8 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
               record.find("\"certificate\":\"discrete\"") != std::string::npos);
   const std::string bad = dir.path() + "/bad.json";
   for (const char* option : {"--resolution x", "--smooth spline", "--safety-distance -1", "--smoothing-algorithm newton",
-                             "--repair maybe", "--block-classification 1", "--lookahead yes",
-                             "--first-group-linkage torso"})
+                             "--repair maybe", "--repair-budget -1", "--repair-budget 2.5", "--block-classification 1",
+                             "--lookahead yes", "--first-group-linkage torso"})
     EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " " + option,
                              test::kData).exit_code, 2) << option;
   EXPECT_EQ(run_anthroplan("plan " + test::kTestData + "/broken/problem_unknown_key/problem.yaml -o " + bad,
