@@ -234,7 +234,7 @@ Regions decompose(const CspaceGrid& grid, Allowed allowed) {
   int intervals = 0;
   for (int64_t c = 0; c < cells; ++c) {
     if (!allowed(c)) continue;
-    const int along = grid.coords(c)[last];
+    const int along = grid.coords4(c)[last];
     const bool continues = along > 0 && interval[c - 1] >= 0;
     interval[c] = continues ? interval[c - 1] : intervals++;
     if (!continues) span.emplace_back(along, along);
@@ -245,7 +245,7 @@ Regions decompose(const CspaceGrid& grid, Allowed allowed) {
   std::vector<std::vector<std::vector<int>>> back(n, std::vector<std::vector<int>>(intervals));
   for (int64_t c = 0; c < cells; ++c) {
     if (interval[c] < 0) continue;
-    const std::vector<int> x = grid.coords(c);
+    const std::array<int, 4> x = grid.coords4(c);
     for (int a = 0; a < last; ++a) {
       if (x[a] + 1 >= grid.axes()[a].cells) continue;
       const int o = interval[c + grid.stride(a)];
@@ -292,7 +292,7 @@ Regions decompose(const CspaceGrid& grid, Allowed allowed) {
     if (interval[c] < 0) continue;
     const int reg = region_of_interval[interval[c]];
     r.of_cell[c] = reg;
-    const std::vector<int> x = grid.coords(c);
+    const std::array<int, 4> x = grid.coords4(c);
     for (int a = 0; a < n; ++a) r.centroid[reg][a] += x[a];
     ++size[reg];
   }
@@ -482,7 +482,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
         for (int64_t k = 0; k < grid.cell_count(); ++k) {
           const int reg = regions.of_cell[k];
           if (reg < 0 || !chosen[reg]) continue;
-          const auto x = grid.coords(k);
+          const std::array<int, 4> x = grid.coords4(k);
           double off = 0;
           for (int a = 0; a < grid.dims(); ++a) off += std::pow(x[a] - regions.centroid[reg][a], 2);
           const double key = grid.clearance_sq(k) * 1e6 - off;  // clearance first, then nearness
