@@ -47,14 +47,8 @@ class ZeroedArray {
   }
   size_t size() const { return n_; }
   bool empty() const { return n_ == 0; }
-  T* data() { return data_; }
-  const T* data() const { return data_; }
   T& operator[](size_t i) { return data_[i]; }
   const T& operator[](size_t i) const { return data_[i]; }
-  T* begin() { return data_; }
-  T* end() { return data_ + n_; }
-  const T* begin() const { return data_; }
-  const T* end() const { return data_ + n_; }
 
  private:
   /// Below this many bytes an ordinary zeroed allocation is cheaper than a mapping of its own.
