@@ -2,13 +2,15 @@
 
 #include <cmath>
 
+#include "core/trig.h"
+
 namespace anthroplan {
 
 namespace {
 
-/// R * Rot(axis, v) for a unit axis; coordinate axes (the common case) mix two columns only.
-inline Eigen::Matrix3d rotate_about(const Eigen::Matrix3d& R, const Vec3& axis, double v) {
-  const double c = std::cos(v), s = std::sin(v);
+/// R * Rot(axis, v) for a unit axis, given s = sin v and c = cos v; coordinate axes (the common case) mix two
+/// columns only.
+inline Eigen::Matrix3d rotate_about(const Eigen::Matrix3d& R, const Vec3& axis, double v, double s, double c) {
   Eigen::Matrix3d out;
   if (axis.x() == 0 && axis.y() == 0) {  // +-z
     const double sz = axis.z() > 0 ? s : -s;
@@ -26,7 +28,7 @@ inline Eigen::Matrix3d rotate_about(const Eigen::Matrix3d& R, const Vec3& axis, 
     out.col(1) = R.col(1);
     out.col(2) = c * R.col(2) + sy * R.col(0);
   } else {
-    out = R * Eigen::AngleAxisd(v, axis).toRotationMatrix();
+    out = R * Eigen::AngleAxisd(v, axis).toRotationMatrix();  // (its own sin and cos)
   }
   return out;
 }
@@ -59,6 +61,16 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
     }
     value[j] = m * value[k] + offset;
   }
+  // The sines and cosines the loop below needs, in a loop of their own: they do not depend on each other, so
+  // the processor overlaps them (in the loop below each joint waits for its parent's pose).
+  thread_local std::vector<double> sin_v, cos_v;
+  sin_v.resize(joints.size());
+  cos_v.resize(joints.size());
+  for (size_t j = 0; j < joints.size(); ++j) {
+    const double v = value[j];
+    if (joints[j].type != JointType::prismatic && v != 0.0 && !(reuse && v == state.joint_value[j]))
+      sin_cos(v, sin_v[j], cos_v[j]);
+  }
   for (size_t j = 0; j < joints.size(); ++j) {
     const Joint& J = joints[j];
     const double v = value[j];
@@ -82,7 +94,12 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
       X_WC.translation() = p_WJ + R_WJ * (J.axis * v);
     } else {
       // At 0 the rotation is the identity (most of a figure's joints in most of a group's cells: no sin/cos).
-      X_WC.linear() = v == 0.0 ? R_WJ : rotate_about(R_WJ, J.axis, v);
+      if (v == 0.0) {
+        X_WC.linear() = R_WJ;
+      } else {
+        if (reuse && v == state.joint_value[j]) sin_cos(v, sin_v[j], cos_v[j]);  // only its parent moved
+        X_WC.linear() = rotate_about(R_WJ, J.axis, v, sin_v[j], cos_v[j]);
+      }
       X_WC.translation() = p_WJ;
     }
   }
