@@ -420,39 +420,52 @@ bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) c
   return false;
 }
 
-bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
-  count_check();
+bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuery::BodyCheck& bc, bool fallback) const {
   // Per link, whether a separating plane settled it the last time on this thread: a link that stays near an
   // obstacle without touching it (a track above the floor) tries the planes first next time. Each tier proves
   // what it says, so only the order changes, never the answer.
   thread_local std::vector<uint8_t> apart_last;
   if (apart_last.size() < links_.size()) apart_last.resize(links_.size(), 0);
-  auto body_hits = [&](const CollisionQuery::BodyCheck& bc) {
-    const Sphere& bb = body_bound_[bc.body];
-    if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
-    for (int l : bc.links) {
-      // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
-      // A link the planes settled last time tries them first (its spheres failed then: a track's spheres
-      // reach into the floor it runs 1 cm above).
-      HullRelation hull = HullRelation::unknown;
-      const bool planes_first = apart_last[l] != 0;
-      if (planes_first) {
-        hull = link_env_hull_relation(state, l);
-        if (hull == HullRelation::apart) continue;
-        apart_last[l] = 0;
-      }
-      if (link_env_conservative(state, l)) continue;
-      if (fallback && hull != HullRelation::overlap && link_env_certain(state, l)) return true;
-      if (!planes_first) hull = link_env_hull_relation(state, l);
-      if (hull == HullRelation::apart) {
-        apart_last[l] = 1;
-        continue;
-      }
-      if (!fallback || hull == HullRelation::overlap) return true;
-      fallbacks_.fetch_add(1, std::memory_order_relaxed);
-      if (link_env_exact(state, l, nullptr)) return true;
+  const Sphere& bb = body_bound_[bc.body];
+  if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
+  for (int l : bc.links) {
+    // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
+    // A link the planes settled last time tries them first (its spheres failed then: a track's spheres
+    // reach into the floor it runs 1 cm above).
+    HullRelation hull = HullRelation::unknown;
+    const bool planes_first = apart_last[l] != 0;
+    if (planes_first) {
+      hull = link_env_hull_relation(state, l);
+      if (hull == HullRelation::apart) continue;
+      apart_last[l] = 0;
     }
-    return false;
+    if (link_env_conservative(state, l)) continue;
+    if (fallback && hull != HullRelation::overlap && link_env_certain(state, l)) return true;
+    if (!planes_first) hull = link_env_hull_relation(state, l);
+    if (hull == HullRelation::apart) {
+      apart_last[l] = 1;
+      continue;
+    }
+    if (!fallback || hull == HullRelation::overlap) return true;
+    fallbacks_.fetch_add(1, std::memory_order_relaxed);
+    if (link_env_exact(state, l, nullptr)) return true;
+  }
+  return false;
+}
+
+bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const {
+  count_check();
+  // A body fixed to the world is posed the same in every state: its links are checked against the
+  // environment once per query, exactly, on first use; when free, never again.
+  const CollisionQuery::FixedBodies& fixed = *query.fixed_bodies_;
+  std::call_once(fixed.once, [&] {
+    fixed.settled_free.assign(query.env_bodies_.size(), 0);
+    for (size_t b = 0; b < query.env_bodies_.size(); ++b)
+      if (figure_.bodies()[query.env_bodies_[b].body].parent_joint < 0)
+        fixed.settled_free[b] = !body_env_hits(state, query.env_bodies_[b], true);
+  });
+  auto body_hits = [&](size_t b) {
+    return !fixed.settled_free[b] && body_env_hits(state, query.env_bodies_[b], fallback);
   };
   // Neighbouring configurations (a grid's cells, a segment's pieces) mostly collide with the same body: the
   // body that collided last on this thread is tried first. Only the order changes, never the answer.
@@ -461,7 +474,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
   const size_t first = last_hit < bodies ? last_hit : 0;
   for (size_t k = 0; k < bodies; ++k) {
     const size_t b = (first + k) % bodies;
-    if (body_hits(query.env_bodies_[b])) {
+    if (body_hits(b)) {
       last_hit = b;
       return true;
     }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,13 @@ class CollisionQuery {
   struct LinkGroup { int link; std::vector<int> others; };
   struct BodyPair { int moving, other; std::vector<LinkGroup> groups; };
   std::vector<BodyCheck> env_bodies_;
+  /// Per env_bodies_ entry, whether it is a body fixed to the world that the first check found free (it is
+  /// posed the same in every state); shared by the query's copies.
+  struct FixedBodies {
+    mutable std::once_flag once;
+    mutable std::vector<char> settled_free;
+  };
+  std::shared_ptr<const FixedBodies> fixed_bodies_ = std::make_shared<const FixedBodies>();
   std::vector<BodyPair> body_pairs_;
   std::vector<int> pair_bodies_;  // the bodies of body_pairs_, ascending, each once
 };
@@ -207,6 +215,8 @@ class CollisionWorld {
   /// and some convex piece certainly share a point; else unknown.
   HullRelation link_env_hull_relation(const FigureState& state, int link) const;
   bool run_fast(const FigureState& state, const CollisionQuery& query, bool fallback) const;
+  /// True when a link of the body check collides with the environment (without `fallback`: may collide).
+  bool body_env_hits(const FigureState& state, const CollisionQuery::BodyCheck& bc, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
   bool link_env_certain(const FigureState& state, int link) const;
   /// True when a point of link a is certainly inside link b.

@@ -634,7 +634,13 @@ double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
 bool EnvironmentGeometry::clear_of(const Vec3& p, double r) const {
   Vec3 node;
   float v;
-  if (!nearest_node(p, node, v)) return field_->empty() || box_distance(bounds_, p) > r;
+  if (!nearest_node(p, node, v)) {
+    // Beyond the grid: clear when farther than r from the obstacles' box. Squared, without a root (the factor
+    // covers the rounding of both squares).
+    if (field_->empty()) return true;
+    const double d2 = (bounds_.lo - p).cwiseMax(p - bounds_.hi).cwiseMax(0.0).squaredNorm();
+    return r < 0 || d2 > r * r * (1 + 1e-12);
+  }
   const double margin = v - r;  // clear when value - |p - node| > r
   return margin > 0 && margin * margin > (p - node).squaredNorm();
 }

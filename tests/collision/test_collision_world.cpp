@@ -101,6 +101,32 @@ TEST(CollisionWorld, SelfCollisionOfTheTinyArmFoldedBackOnItsBase) {
   EXPECT_LT(allowed.full_query().self_pairs().size(), world.full_query().self_pairs().size());
 }
 
+TEST(CollisionWorld, ABodyFixedToTheWorldIsSettledOnceButStillCollidesEveryTime) {
+  // The tiny arm's base box (0.2 m, at the origin) has no joint above it: the fast path checks it against the
+  // environment once per query. A box through the base collides in every pose, first check or later, copy or
+  // not; a box beside it (and clear of the arm below z = 0.4) is free in every pose.
+  TempDir dir;
+  FigureSource s;
+  s.urdf_path = dir.file("tiny.urdf", test::kTinyArmUrdf);
+  const Figure f = load_figure(s);
+  const CollisionWorld through(f, one(Shape::box(Vec3(0.1, 0.1, 0.1)), Vec3(0.1, 0, 0)));
+  const CollisionWorld beside(f, one(Shape::box(Vec3(0.1, 0.1, 0.1)), Vec3(0.3, 0, 0)));
+  const CollisionQuery copy = through.full_query();
+  FigureState st;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(4);
+  for (int i = 0; i < 6; ++i) {
+    q[0] = -2.5 + i;
+    q[1] = 0.3 * i - 0.9;
+    forward_kinematics(f, q, st);
+    EXPECT_TRUE(through.in_collision(st, through.full_query())) << i;
+    EXPECT_TRUE(through.maybe_in_collision(st, through.full_query())) << i;
+    EXPECT_TRUE(through.in_collision(st, copy)) << i;
+    EXPECT_TRUE(through.in_collision_exact(st, through.full_query())) << i;
+    EXPECT_EQ(beside.in_collision(st, beside.full_query()), beside.in_collision_exact(st, beside.full_query())) << i;
+    EXPECT_FALSE(beside.in_collision(st, beside.make_query({0}, {}))) << i;  // the base alone
+  }
+}
+
 TEST(CollisionWorld, CountsChecks) {
   const CubeFigure cube;
   const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
