@@ -600,12 +600,13 @@ DistanceBound CollisionWorld::link_lower_bound(const FigureState& state, int l, 
   const Pose& X_WB = state.X_WB[figure_.links()[l].body];
   const Vec3 centre = transform_point(X_WB, g.bound_B.center);
   if (env_->clear_of(centre, g.bound_B.radius + cutoff_m)) return b;
-  auto offer = [&](double d, const Vec3& link_point, const Vec3& obstacle_point) {
+  auto offer = [&](double d, const Vec3& link_point, const Vec3& obstacle_point, bool inside = false) {
     if (d < b.lower_m) {
       b.lower_m = b.upper_m = d;
       b.link = l;
       b.link_point_W = link_point;
       b.obstacle_point_W = obstacle_point;
+      b.link_point_inside = inside;
     }
   };
   env_->nearby_pieces(centre, g.bound_B.radius + cutoff_m, hits);
@@ -657,7 +658,7 @@ DistanceBound CollisionWorld::link_lower_bound(const FigureState& state, int l, 
       if (box_distance(piece.bounds, c) >= b.lower_m + s.radius) continue;
       Vec3 closest;
       const double d = env_->piece_signed_distance(k, c, &closest);
-      offer(d - s.radius, c, closest);
+      offer(d - s.radius, c, closest, d < 0);
     }
   }
   return b;

@@ -93,6 +93,9 @@ struct DistanceBound {
   int link = -1;
   Vec3 link_point_W = Vec3::Zero();
   Vec3 obstacle_point_W = Vec3::Zero();
+  /// link_point_W lies inside the obstacle: the bound grows as it moves towards obstacle_point_W (else as it
+  /// moves away from it).
+  bool link_point_inside = false;
 };
 
 class CollisionWorld {

@@ -121,6 +121,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("partial_shortcuts").value(r.smoothing_partial_shortcuts);
   j.key("evaluations").value(r.smoothing_evaluations);
   j.key("reverted_segments").value(r.smoothing_reverted);
+  j.key("straight_start").value(r.smoothing_straight_start);
   j.key("optimizer_stop");
   r.smoothing_stop.empty() ? j.null() : j.value(r.smoothing_stop);
   j.key("raw_metrics");

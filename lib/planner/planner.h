@@ -112,6 +112,7 @@ struct PlanResult {
   double time_smoothing_s = 0.0;
   int smoothing_shortcuts = 0, smoothing_partial_shortcuts = 0, smoothing_evaluations = 0, smoothing_reverted = 0;
   std::string smoothing_stop;        ///< why the optimizer stopped (NLopt's return code), when it ran
+  bool smoothing_straight_start = false;  ///< the optimizer's straight start gave the path (smoothing.h)
 };
 
 /// The groups the planner plans, in order: the problem's groups file when it has one, else derived from the

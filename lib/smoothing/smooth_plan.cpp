@@ -16,6 +16,7 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   r.smoothing_evaluations = s.evaluations;
   r.smoothing_reverted = s.reverted_segments;
   r.smoothing_stop = s.nlopt_result;
+  r.smoothing_straight_start = s.straight_start;
   if (s.trajectory == r.trajectory) {  // returned as it was: its certificate and its metrics stand
     r.time_total_s += s.time_s;
     r.raw_metrics = r.metrics;

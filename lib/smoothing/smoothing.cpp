@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "collision/motion_bound.h"
+#include "core/parallel.h"
+#include "metrics/path_metrics.h"
 #include "smoothing/waypoint_problem.h"
 
 namespace anthroplan {
@@ -22,6 +25,43 @@ double objective_callback(unsigned n, const double* x, double* grad, void* data)
 
 void constraint_callback(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   static_cast<WaypointProblem*>(data)->constraint_values(x, result, grad);
+}
+
+/// The objective plus a quadratic penalty on each constraint's shortfall beyond -margin (m), weighted by
+/// `weight`: unconstrained, so that a start deep in collision moves out (the constrained solver from such a
+/// start takes steps too small to leave). Gives up (nlopt::forced_stop) when, short of meeting every
+/// constraint, the largest shortfall has not improved for `patience` evaluations.
+struct PenaltyProblem {
+  WaypointProblem* p;
+  double weight, margin;
+  int patience;
+  std::vector<double> c, g;
+  double best_shortfall = std::numeric_limits<double>::infinity();
+  int since_best = 0;
+};
+
+double penalty_callback(unsigned n, const double* x, double* grad, void* data) {
+  auto& pp = *static_cast<PenaltyProblem*>(data);
+  const int m = pp.p->constraints();
+  pp.c.resize(m);
+  if (grad) pp.g.resize(static_cast<size_t>(m) * n);
+  double f = pp.p->objective(x, grad);
+  pp.p->constraint_values(x, pp.c.data(), grad ? pp.g.data() : nullptr);
+  const double shortfall = *std::max_element(pp.c.begin(), pp.c.end());
+  if (shortfall < pp.best_shortfall) {
+    pp.best_shortfall = shortfall;
+    pp.since_best = 0;
+  } else if (pp.best_shortfall > 0 && ++pp.since_best >= pp.patience) {
+    throw nlopt::forced_stop();
+  }
+  for (int i = 0; i < m; ++i) {
+    const double over = pp.c[i] + pp.margin;
+    if (over <= 0) continue;
+    f += pp.weight * over * over;
+    if (grad)
+      for (unsigned j = 0; j < n; ++j) grad[j] += 2 * pp.weight * over * pp.g[static_cast<size_t>(i) * n + j];
+  }
+  return f;
 }
 
 const char* nlopt_result_name(nlopt::result r) {
@@ -62,6 +102,59 @@ constexpr int kCcsaDualEvaluations = 1000;
 // The dual solve's relative tolerance (NLopt's default, 1e-14, made the dual solve most of the smoothing time
 // on two_apertures: 1.6 s against 0.6 s at 1e-8 with MMA, for paths as short and smooth within a few per cent).
 constexpr double kCcsaDualTolerance = 1e-8;
+
+/// Each constraint's tolerance (m): a shortfall this small counts as met.
+constexpr double kConstraintTolerance = 1e-5;
+/// The straight start's penalty phase: the weight of a squared shortfall (per m^2, against an objective of
+/// squared steps in rad^2), and the margin (m) it keeps beyond the required clearance.
+constexpr double kPenaltyWeight = 1e4;
+constexpr double kPenaltyMargin_m = 0.005;
+constexpr int kPenaltyPatience = 30;
+constexpr double kStraightGiveUp_m = 0.01;
+constexpr double kStraightObjectiveRatio = 10;
+
+/// The objective of `p` (WaypointProblem::objective) at the interior waypoints of `path` (as many points as
+/// p.P), without counting an evaluation.
+double objective_of(WaypointProblem p, const Path& path) {
+  const int A = static_cast<int>(p.active.size());
+  std::vector<double> x(p.vars());
+  for (int k = 1; k + 1 < static_cast<int>(path.size()); ++k)
+    for (int a = 0; a < A; ++a) x[(k - 1) * A + a] = path[k][p.active[a]];
+  return p.objective(x.data(), nullptr);
+}
+
+/// Runs the NLopt stage on `p` from x (within lo..hi), leaving in x the best point found (the start when NLopt
+/// failed); returns NLopt's result name ("failure" when it threw).
+std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, const std::vector<double>& lo,
+                               const std::vector<double>& hi, std::vector<double>& x) {
+  nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA,
+                 static_cast<unsigned>(x.size()));
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_min_objective(objective_callback, &p);
+  opt.add_inequality_mconstraint(constraint_callback, &p, std::vector<double>(p.constraints(), kConstraintTolerance));
+  opt.set_maxeval(s.max_evaluations);
+  opt.set_xtol_rel(1e-5);
+  opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
+  // The inner loop and the dual solve, bounded: with many active constraints an unbounded dual solve can
+  // take far longer than every evaluation together (and the outer iterations recover what it leaves).
+  if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
+    opt.set_param("inner_maxeval", kCcsaInnerEvaluations);
+    opt.set_param("dual_maxeval", kCcsaDualEvaluations);
+    opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
+  }
+  if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
+  const std::vector<double> start = x;
+  double objective = 0;
+  try {
+    return nlopt_result_name(opt.optimize(x, objective));
+  } catch (const nlopt::roundoff_limited&) {
+    return "roundoff_limited";
+  } catch (const std::exception&) {
+    x = start;  // keep the input waypoints
+    return "failure";
+  }
+}
 
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -121,7 +214,6 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   // Required of each link: the safety distance, or its least clearance along the input where that was less
   // (the ends may lie closer than the safety distance; shortcuts may have cut closer: the optimization
   // restores it).
-  const int m = static_cast<int>(wp.P.size());
   wp.cutoff = s.safety_distance_m + 0.05;
   wp.required.assign(moving_links.size(), s.safety_distance_m);
   std::vector<double> value;
@@ -130,44 +222,77 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     for (size_t l = 0; l < value.size(); ++l) wp.required[l] = std::min(wp.required[l], value[l]);
   }
   for (double& r : wp.required) r -= 1e-6;
+  // Two starts, optimized side by side (each deterministic on its own): the waypoints of the shortcut path,
+  // and the straight motion from the first point to the last through as many waypoints. The straight start
+  // mostly collides: CCSA accepts an infeasible start and first reduces the shortfall (the constraints'
+  // gradients push the links out of the obstacles). It escapes detours that the shortcut path's topology
+  // keeps (a base that turns half round on its way past a ball).
   const int n = wp.vars();
-  std::vector<double> x(n), lo(n), hi(n);
+  const int m = static_cast<int>(wp.P.size());
+  WaypointProblem straight = wp;
+  for (int k = 0; k < m; ++k) straight.P[k] = wp.P.front() + (wp.P.back() - wp.P.front()) * (static_cast<double>(k) / (m - 1));
+  std::vector<double> lo(n), hi(n);
   for (int k = 1; k + 1 < m; ++k)
     for (size_t a = 0; a < wp.active.size(); ++a) {
       const int i = (k - 1) * static_cast<int>(wp.active.size()) + static_cast<int>(a);
-      x[i] = wp.P[k][wp.active[a]];
       lo[i] = figure.lower(wp.active[a]);
       hi[i] = figure.upper(wp.active[a]);
-      x[i] = std::clamp(x[i], lo[i], hi[i]);
     }
-  nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, n);
-  opt.set_lower_bounds(lo);
-  opt.set_upper_bounds(hi);
-  opt.set_min_objective(objective_callback, &wp);
-  opt.add_inequality_mconstraint(constraint_callback, &wp, std::vector<double>(wp.constraints(), 1e-5));
-  opt.set_maxeval(s.max_evaluations);
-  opt.set_xtol_rel(1e-5);
-  opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
-  // The inner loop and the dual solve, bounded: with many active constraints an unbounded dual solve can
-  // take far longer than every evaluation together (and the outer iterations recover what it leaves).
-  if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
-    opt.set_param("inner_maxeval", kCcsaInnerEvaluations);
-    opt.set_param("dual_maxeval", kCcsaDualEvaluations);
-    opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
-  }
-  if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
-  std::vector<double> best = x;
-  double objective = 0;
-  try {
-    out.nlopt_result = nlopt_result_name(opt.optimize(x, objective));
-    best = x;
-  } catch (const nlopt::roundoff_limited&) {
-    out.nlopt_result = "roundoff_limited";
-    best = x;
-  } catch (const std::exception&) {
-    out.nlopt_result = "failure";  // keep the input waypoints
-  }
-  out.evaluations = wp.evaluations;
+  auto start_of = [&](const WaypointProblem& p) {
+    std::vector<double> x(n);
+    for (int k = 1; k + 1 < m; ++k)
+      for (size_t a = 0; a < p.active.size(); ++a) {
+        const int i = (k - 1) * static_cast<int>(p.active.size()) + static_cast<int>(a);
+        x[i] = std::clamp(p.P[k][p.active[a]], lo[i], hi[i]);
+      }
+    return x;
+  };
+  std::vector<double> best = start_of(wp), straight_best = start_of(straight);
+  std::string straight_result;
+  auto straight_path = [&](const std::vector<double>& x) {
+    Path v(m);
+    for (int k = 0; k < m; ++k) v[k] = straight.waypoint(x.data(), k);
+    return v;
+  };
+  const double first_start_objective = objective_of(wp, wp.P);
+  parallel_for(2, [&](size_t which) {
+    if (which == 0) {
+      out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
+      return;
+    }
+    // Out of collision first (a penalty, unconstrained but for the limits), then as the first start. Given up
+    // when the penalty phase stalls or ends short of the constraints by more than kStraightGiveUp_m, or at an
+    // objective kStraightObjectiveRatio times that of the first start's waypoints or more. (On the shipped
+    // problems the penalty phase ends at 2 to 5 times the first start's objective where the second phase
+    // then goes on to a path as good or better, and at 30 times on human48_two_apertures, where the straight
+    // motion went round the apertures' frames the long way.)
+    PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, {}, {}};
+    const bool gradient = s.algorithm == SmoothingSettings::Algorithm::gradient;
+    nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(n));
+    if (!gradient) out_of_collision.set_initial_step(0.02);
+    out_of_collision.set_lower_bounds(lo);
+    out_of_collision.set_upper_bounds(hi);
+    out_of_collision.set_min_objective(penalty_callback, &pp);
+    out_of_collision.set_maxeval(s.max_evaluations);
+    out_of_collision.set_ftol_rel(1e-4);
+    double f = 0;
+    try {
+      out_of_collision.optimize(straight_best, f);
+    } catch (const nlopt::roundoff_limited&) {
+    } catch (const std::exception&) {  // forced_stop among them
+      straight_result = "failure";
+      return;
+    }
+    std::vector<double> shortfall(straight.constraints());
+    straight.constraint_values(straight_best.data(), shortfall.data(), nullptr);
+    if (*std::max_element(shortfall.begin(), shortfall.end()) > kStraightGiveUp_m ||
+        objective_of(straight, straight_path(straight_best)) >= kStraightObjectiveRatio * first_start_objective) {
+      straight_result = "failure";
+      return;
+    }
+    straight_result = optimize_waypoints(straight, s, lo, hi, straight_best);
+  });
+  out.evaluations = wp.evaluations + straight.evaluations;
 
   // Re-certification: a segment that fails goes back to its unsmoothed form (its ends back to the input
   // waypoints, which the input's certified segments join), until every segment passes.
@@ -198,6 +323,24 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   Path result(m);
   for (int k = 0; k < m; ++k) result[k] = reverted[k] ? wp.P[k] : w[k];
+
+  // The straight start's waypoints, taken only when the optimizer ended where every constraint holds, at a
+  // lower objective than the first start's path (both on as many waypoints), and every segment certifies
+  // (there is no unsmoothed form to go back to).
+  if (straight_result != "failure") {
+    const Path v = straight_path(straight_best);
+    std::vector<double> shortfall(straight.constraints());
+    straight.constraint_values(straight_best.data(), shortfall.data(), nullptr);
+    bool ok = std::all_of(shortfall.begin(), shortfall.end(), [](double c) { return c <= kConstraintTolerance; });
+    ok = ok && objective_of(straight, v) < objective_of(wp, result);
+    for (int k = 0; ok && k + 1 < m; ++k) ok = certifier.segment_free(v[k], v[k + 1]);
+    if (ok) {
+      out.straight_start = true;
+      out.nlopt_result = straight_result;
+      out.reverted_segments = 0;
+      return finish(v);
+    }
+  }
   return finish(result);
 }
 

@@ -35,9 +35,12 @@ struct SmoothingResult {
   std::vector<Eigen::VectorXd> trajectory;
   int shortcuts = 0;               ///< shortcuts taken
   int partial_shortcuts = 0;       ///< partial (one-joint) shortcuts taken
-  int evaluations = 0;             ///< NLopt objective evaluations
+  int evaluations = 0;             ///< NLopt objective evaluations (both starts)
   int reverted_segments = 0;       ///< optimized segments that failed certification and went back
-  std::string nlopt_result;        ///< NLopt's return code, when it ran
+  std::string nlopt_result;        ///< NLopt's return code, when it ran (of the start that gave the path)
+  /// The path came from the optimizer's straight start (the straight motion from the first point to the last,
+  /// pushed out of the obstacles) rather than from the shortcut path's waypoints.
+  bool straight_start = false;
   double time_s = 0.0;
 };
 

@@ -81,7 +81,7 @@ struct WaypointProblem {
       if (b[l].link < 0 || d.norm() < 1e-12) continue;
       const Vec3 p_L = link_pose(world.figure(), state, b[l].link).inverse() * b[l].link_point_W;
       Eigen::RowVectorXd g = d.normalized().transpose() * point_jacobian(world.figure(), state, b[l].link, p_L);
-      if (b[l].lower_m < 0) g = -g;  // a sphere inside: the distance grows towards the surface point
+      if (b[l].link_point_inside) g = -g;  // a sphere's centre inside: the distance grows towards the surface point
       for (size_t a = 0; a < active.size(); ++a) (*gradients)[l][a] = g[active[a]];
     }
   }

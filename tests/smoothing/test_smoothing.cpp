@@ -95,6 +95,61 @@ TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferences) {
   EXPECT_GT(compared, 20);
 }
 
+TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferencesInCollision) {
+  // Waypoints on the straight motion of bomb_robot_simple, which drives the robot's front through the ball:
+  // links overlap it (sphere covers with their centres outside the ball and inside it), and each one's
+  // gradient must still point the way its clearance grows.
+  Planned p("bomb_robot_simple");
+  ASSERT_EQ(p.result.status, "solved");
+  const PathCertifier certifier(*p.world, p.world->full_query(), 0.01);
+  std::vector<Eigen::VectorXd> straight;
+  for (int k = 0; k <= 120; ++k) straight.push_back(p.problem.start + (p.problem.goal - p.problem.start) * (k / 120.0));
+  const WaypointProblem wp = waypoint_problem(certifier, straight);
+  int compared = 0;
+  std::vector<double> value, plus, minus;
+  std::vector<Eigen::VectorXd> gradients;
+  for (const Eigen::VectorXd& q : straight) {
+    wp.clearances(q, value, &gradients);
+    for (size_t l = 0; l < value.size(); ++l) {
+      if (!(value[l] < 0)) continue;  // in collision
+      for (size_t a = 0; a < wp.active.size(); ++a) {
+        const double h = 1e-6;
+        Eigen::VectorXd qp = q, qm = q;
+        qp[wp.active[a]] += h;
+        qm[wp.active[a]] -= h;
+        wp.clearances(qp, plus, nullptr);
+        wp.clearances(qm, minus, nullptr);
+        const double fd = (plus[l] - minus[l]) / (2 * h);
+        if (std::abs((plus[l] - value[l]) - (value[l] - minus[l])) > 1e-9) continue;  // the witness switches
+        EXPECT_NEAR(gradients[l][a], fd, 1e-4) << "base_x " << q[0] << " link " << l << " dof " << wp.active[a];
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GE(compared, 20);
+}
+
+TEST(Smoothing, TheStraightStartTakesTheDirectWayWhereTheShortcutPathTurnsHalfRound) {
+  // bomb_robot_simple: the planner's base path turns the robot half round on its way past a ball, and no
+  // shortcut undoes that; the optimizer's straight start, pushed out of the ball, drives past it without
+  // turning. human_clutter: the straight start gives the smoother arm motion.
+  Planned simple("bomb_robot_simple");
+  ASSERT_EQ(simple.result.status, "solved");
+  PlanResult a = simple.result;
+  smooth_plan(*simple.world, 0.01, SmoothingSettings{}, a);
+  EXPECT_TRUE(a.smoothing_straight_start);
+  EXPECT_TRUE(a.certified);
+  EXPECT_LT(a.metrics.length_rad, 0.5 * a.raw_metrics.length_rad);
+  EXPECT_LT(a.metrics.smoothness, 0.2 * a.raw_metrics.smoothness);
+  Planned clutter("human_clutter");
+  ASSERT_EQ(clutter.result.status, "solved");
+  PlanResult b = clutter.result;
+  smooth_plan(*clutter.world, 0.01, SmoothingSettings{}, b);
+  EXPECT_TRUE(b.smoothing_straight_start);
+  EXPECT_LT(b.metrics.smoothness, 0.2 * b.raw_metrics.smoothness);
+  EXPECT_LT(b.metrics.length_rad, b.raw_metrics.length_rad);
+}
+
 TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan) {
   int problems = 0;
   for (const auto& path : test::shipped_problems()) {
