@@ -269,7 +269,13 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, {}, {}};
     const bool gradient = s.algorithm == SmoothingSettings::Algorithm::gradient;
     nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(n));
-    if (!gradient) out_of_collision.set_initial_step(0.02);
+    if (gradient) {
+      out_of_collision.set_param("inner_maxeval", kCcsaInnerEvaluations);
+      out_of_collision.set_param("dual_maxeval", kCcsaDualEvaluations);
+      out_of_collision.set_param("dual_ftol_rel", kCcsaDualTolerance);
+    } else {
+      out_of_collision.set_initial_step(0.02);
+    }
     out_of_collision.set_lower_bounds(lo);
     out_of_collision.set_upper_bounds(hi);
     out_of_collision.set_min_objective(penalty_callback, &pp);
