@@ -113,14 +113,25 @@ constexpr int kPenaltyPatience = 30;
 constexpr double kStraightGiveUp_m = 0.01;
 constexpr double kStraightObjectiveRatio = 10;
 
-/// The objective of `p` (WaypointProblem::objective) at the interior waypoints of `path` (as many points as
-/// p.P), without counting an evaluation.
-double objective_of(WaypointProblem p, const Path& path) {
+/// The variables of `p` at the interior waypoints of `path` (as many points as p.P).
+std::vector<double> variables_of(const WaypointProblem& p, const Path& path) {
   const int A = static_cast<int>(p.active.size());
   std::vector<double> x(p.vars());
   for (int k = 1; k + 1 < static_cast<int>(path.size()); ++k)
     for (int a = 0; a < A; ++a) x[(k - 1) * A + a] = path[k][p.active[a]];
-  return p.objective(x.data(), nullptr);
+  return x;
+}
+
+/// The objective of `p` (WaypointProblem::objective) at the interior waypoints of `path`, without counting
+/// an evaluation.
+double objective_of(WaypointProblem p, const Path& path) { return p.objective(variables_of(p, path).data(), nullptr); }
+
+/// CCSA's inner loop and dual solve, bounded: with many active constraints an unbounded dual solve can take far
+/// longer than every evaluation together (and the outer iterations recover what it leaves).
+void bound_ccsa(nlopt::opt& opt) {
+  opt.set_param("inner_maxeval", kCcsaInnerEvaluations);
+  opt.set_param("dual_maxeval", kCcsaDualEvaluations);
+  opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
 }
 
 /// Runs the NLopt stage on `p` from x (within lo..hi), leaving in x the best point found (the start when NLopt
@@ -136,14 +147,8 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
   opt.set_maxeval(s.max_evaluations);
   opt.set_xtol_rel(1e-5);
   opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
-  // The inner loop and the dual solve, bounded: with many active constraints an unbounded dual solve can
-  // take far longer than every evaluation together (and the outer iterations recover what it leaves).
-  if (s.algorithm == SmoothingSettings::Algorithm::gradient) {
-    opt.set_param("inner_maxeval", kCcsaInnerEvaluations);
-    opt.set_param("dual_maxeval", kCcsaDualEvaluations);
-    opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
-  }
-  if (s.algorithm == SmoothingSettings::Algorithm::derivative_free) opt.set_initial_step(0.02);
+  if (s.algorithm == SmoothingSettings::Algorithm::gradient) bound_ccsa(opt);
+  else opt.set_initial_step(0.02);
   const std::vector<double> start = x;
   double objective = 0;
   try {
@@ -223,10 +228,9 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   for (double& r : wp.required) r -= 1e-6;
   // Two starts, optimized side by side (each deterministic on its own): the waypoints of the shortcut path,
-  // and the straight motion from the first point to the last through as many waypoints. The straight start
-  // mostly collides: CCSA accepts an infeasible start and first reduces the shortfall (the constraints'
-  // gradients push the links out of the obstacles). It escapes detours that the shortcut path's topology
-  // keeps (a base that turns half round on its way past a ball).
+  // and the straight motion from the first point to the last through as many waypoints, which mostly collides
+  // and is first pushed out of collision. It escapes detours that the shortcut path's topology keeps (a base
+  // that turns half round on its way past a ball).
   const int n = wp.vars();
   const int m = static_cast<int>(wp.P.size());
   WaypointProblem straight = wp;
@@ -239,12 +243,8 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       hi[i] = figure.upper(wp.active[a]);
     }
   auto start_of = [&](const WaypointProblem& p) {
-    std::vector<double> x(n);
-    for (int k = 1; k + 1 < m; ++k)
-      for (size_t a = 0; a < p.active.size(); ++a) {
-        const int i = (k - 1) * static_cast<int>(p.active.size()) + static_cast<int>(a);
-        x[i] = std::clamp(p.P[k][p.active[a]], lo[i], hi[i]);
-      }
+    std::vector<double> x = variables_of(p, p.P);
+    for (int i = 0; i < n; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
     return x;
   };
   std::vector<double> best = start_of(wp), straight_best = start_of(straight);
@@ -269,13 +269,8 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, {}, {}};
     const bool gradient = s.algorithm == SmoothingSettings::Algorithm::gradient;
     nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(n));
-    if (gradient) {
-      out_of_collision.set_param("inner_maxeval", kCcsaInnerEvaluations);
-      out_of_collision.set_param("dual_maxeval", kCcsaDualEvaluations);
-      out_of_collision.set_param("dual_ftol_rel", kCcsaDualTolerance);
-    } else {
-      out_of_collision.set_initial_step(0.02);
-    }
+    if (gradient) bound_ccsa(out_of_collision);
+    else out_of_collision.set_initial_step(0.02);
     out_of_collision.set_lower_bounds(lo);
     out_of_collision.set_upper_bounds(hi);
     out_of_collision.set_min_objective(penalty_callback, &pp);
