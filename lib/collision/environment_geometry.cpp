@@ -26,7 +26,8 @@ constexpr double kFloatSlack_m = 1e-5;
 double float_slack(const Vec3& p, double scene_extent) {
   return kFloatSlack_m + 8.0 * std::numeric_limits<float>::epsilon() * std::max(p.cwiseAbs().maxCoeff(), scene_extent);
 }
-/// Field values are floats: subtracted so that the stored value stays a lower bound.
+/// Subtracted from a node's value before it is stored (rounded down to the field's quantum), so that the stored
+/// value stays a lower bound.
 constexpr double kFieldSlack_m = 1e-6;
 
 double box_distance(const Aabb& b, const Vec3& p) {
@@ -167,39 +168,52 @@ struct EnvironmentGeometry::Field {
   int nb[3] = {0, 0, 0};
   std::unique_ptr<std::once_flag[]> once;
   std::unique_ptr<std::unique_ptr<BrickPieces>[]> pieces;  // per brick not saturated
-  std::unique_ptr<std::atomic<float*>[]> bricks;  // published once set up (release/acquire)
-  std::unique_ptr<float[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
+  std::unique_ptr<std::atomic<int16_t*>[]> bricks;  // published once set up (release/acquire)
+  std::unique_ptr<int16_t[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
   bool empty() const { return n[0] == 0; }
 
-  /// The values of a brick not saturated: kNodes floats, NaN, from chunks that double in size from 64 KiB
+  /// Values are stored in 16 bits, as multiples of `quantum` (cap / kLevels, m): a node's value v is stored as
+  /// floor((v - kFieldSlack_m) / quantum), a lower bound of v within quantum + kFieldSlack_m of it. Half the
+  /// memory of floats: a brick's first touch of a page costs more than its computed nodes (most bricks have a
+  /// few dozen), and more nodes share a cache line. kUnset: not yet computed.
+  static constexpr int kLevels = 32000;
+  static constexpr int16_t kUnset = std::numeric_limits<int16_t>::min();
+  double quantum = 0;
+  int16_t encode(double v) const {
+    const double q = std::floor((v - kFieldSlack_m) / quantum);
+    return static_cast<int16_t>(std::clamp(q, -kLevels - 2.0, static_cast<double>(kLevels)));
+  }
+  double decode(int16_t stored) const { return stored * quantum; }
+
+  /// The values of a brick not saturated: kNodes of them, kUnset, from chunks that double in size from 32 KiB
   /// (a link's own field sets up a few bricks) to 2 MiB, each of those asked to be one huge page (the
-  /// environment's field sets up thousands: a few page faults then, not one per two bricks).
-  float* new_brick_values() {
+  /// environment's field sets up thousands: a few page faults then, not one per four bricks).
+  int16_t* new_brick_values() {
     std::lock_guard<std::mutex> lock(chunk_mutex);
-    if (chunks.empty() || chunk_used + kNodes > chunk_floats) {
-      chunk_floats = chunks.empty() ? kFirstChunkBytes / sizeof(float) : std::min(2 * chunk_floats, kHugeChunkBytes / sizeof(float));
-      const size_t bytes = chunk_floats * sizeof(float);
+    if (chunks.empty() || chunk_used + kNodes > chunk_values) {
+      chunk_values = chunks.empty() ? kFirstChunkBytes / sizeof(int16_t) : std::min(2 * chunk_values, kHugeChunkBytes / sizeof(int16_t));
+      const size_t bytes = chunk_values * sizeof(int16_t);
       void* chunk = std::aligned_alloc(bytes == kHugeChunkBytes ? kHugeChunkBytes : 64, bytes);
       if (!chunk) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
       if (bytes == kHugeChunkBytes) madvise(chunk, bytes, MADV_HUGEPAGE);  // a hint: without it, ordinary pages
 #endif
-      chunks.emplace_back(static_cast<float*>(chunk));
+      chunks.emplace_back(static_cast<int16_t*>(chunk));
       chunk_used = 0;
     }
-    float* values = chunks.back().get() + chunk_used;
+    int16_t* values = chunks.back().get() + chunk_used;
     chunk_used += kNodes;
-    std::fill(values, values + kNodes, std::numeric_limits<float>::quiet_NaN());
+    std::fill(values, values + kNodes, kUnset);
     return values;
   }
-  static constexpr size_t kFirstChunkBytes = size_t{64} << 10;
+  static constexpr size_t kFirstChunkBytes = size_t{32} << 10;
   static constexpr size_t kHugeChunkBytes = size_t{2} << 20;
   struct FreeChunk {
-    void operator()(float* p) const { std::free(p); }
+    void operator()(int16_t* p) const { std::free(p); }
   };
   std::mutex chunk_mutex;
-  std::vector<std::unique_ptr<float, FreeChunk>> chunks;
-  size_t chunk_floats = 0;
+  std::vector<std::unique_ptr<int16_t, FreeChunk>> chunks;
+  size_t chunk_values = 0;
   size_t chunk_used = 0;
 };
 
@@ -510,33 +524,33 @@ void EnvironmentGeometry::build_field() const {
       }
       f->once = std::make_unique<std::once_flag[]>(bricks);
       f->pieces = std::make_unique<std::unique_ptr<Field::BrickPieces>[]>(bricks);
-      f->bricks = std::make_unique<std::atomic<float*>[]>(bricks);
+      f->bricks = std::make_unique<std::atomic<int16_t*>[]>(bricks);
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
       constexpr int kNodes = Field::kNodes;
-      f->saturated_free = std::make_unique<float[]>(kNodes);
-      f->saturated_inside = std::make_unique<float[]>(kNodes);
-      std::fill(f->saturated_free.get(), f->saturated_free.get() + kNodes, static_cast<float>(settings_.cap_m - kFieldSlack_m));
-      std::fill(f->saturated_inside.get(), f->saturated_inside.get() + kNodes,
-                static_cast<float>(-settings_.cap_m - kFieldSlack_m));
+      f->quantum = settings_.cap_m / Field::kLevels;
+      f->saturated_free = std::make_unique<int16_t[]>(kNodes);
+      f->saturated_inside = std::make_unique<int16_t[]>(kNodes);
+      std::fill(f->saturated_free.get(), f->saturated_free.get() + kNodes, f->encode(settings_.cap_m));
+      std::fill(f->saturated_inside.get(), f->saturated_inside.get() + kNodes, f->encode(-settings_.cap_m));
     }
     field_ = std::move(f);
     field_ready_.store(true, std::memory_order_release);
   });
 }
 
-[[gnu::always_inline]] inline float EnvironmentGeometry::field_value(int x, int y, int z) const {
+[[gnu::always_inline]] inline double EnvironmentGeometry::field_value(int x, int y, int z) const {
   const Field& f = *field_;
   constexpr int B = Field::kBrick;
   const size_t b = (static_cast<size_t>(z / B) * f.nb[1] + y / B) * f.nb[0] + x / B;
   const size_t offset = ((z % B) * B + (y % B)) * B + (x % B);
-  float* values = f.bricks[b].load(std::memory_order_acquire);
+  int16_t* values = f.bricks[b].load(std::memory_order_acquire);
   if (!values) values = set_up_brick(b, x, y, z);
-  const float v = std::atomic_ref<float>(values[offset]).load(std::memory_order_relaxed);
-  if (v == v) return v;  // not NaN: computed
+  const int16_t v = std::atomic_ref<int16_t>(values[offset]).load(std::memory_order_relaxed);
+  if (v != Field::kUnset) return f.decode(v);
   return compute_node(b, x, y, z, values[offset]);
 }
 
-float* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
+int16_t* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
   Field& f = *field_;
   constexpr int B = Field::kBrick;
   std::call_once(f.once[b], [&] {
@@ -568,7 +582,7 @@ float* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
   return f.bricks[b].load(std::memory_order_acquire);
 }
 
-float EnvironmentGeometry::compute_node(size_t b, int x, int y, int z, float& slot) const {
+double EnvironmentGeometry::compute_node(size_t b, int x, int y, int z, int16_t& slot) const {
   const Field& f = *field_;
   const Field::BrickPieces& near = *f.pieces[b];
   const Vec3 p = f.origin + f.h * Vec3(x, y, z);
@@ -598,9 +612,9 @@ float EnvironmentGeometry::compute_node(size_t b, int x, int y, int z, float& sl
   }
   const double d = std::sqrt(best_sq);
   const double value = d <= cap ? (in ? -d : d) : (in ? -cap : cap);
-  const float v = static_cast<float>(value - kFieldSlack_m);
-  std::atomic_ref<float>(slot).store(v, std::memory_order_relaxed);
-  return v;
+  const int16_t v = f.encode(value);
+  std::atomic_ref<int16_t>(slot).store(v, std::memory_order_relaxed);
+  return f.decode(v);
 }
 
 double EnvironmentGeometry::field_resolution() const {
@@ -608,7 +622,7 @@ double EnvironmentGeometry::field_resolution() const {
   return field_->h;
 }
 
-[[gnu::always_inline]] inline bool EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node, float& value) const {
+[[gnu::always_inline]] inline bool EnvironmentGeometry::nearest_node(const Vec3& p, Vec3& node, double& value) const {
   if (!field_ready_.load(std::memory_order_acquire)) build_field();
   const Field& f = *field_;
   if (f.empty()) return false;
@@ -623,17 +637,19 @@ double EnvironmentGeometry::field_resolution() const {
 
 double EnvironmentGeometry::distance_upper_bound(const Vec3& p) const {
   Vec3 node;
-  float v;
+  double v;
   if (!nearest_node(p, node, v)) return std::numeric_limits<double>::infinity();
-  // Stored values are (clamped value - slack) rounded to float. Clamping raises values below -cap (still an
-  // upper bound) and lowers those above +cap (no longer one): saturated nodes bound nothing from above.
-  if (v >= settings_.cap_m - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
-  return v + 2 * kFieldSlack_m + (p - node).norm();
+  // Stored values are the clamped value minus the slack, rounded down to the quantum. Clamping raises values
+  // below -cap (still an upper bound) and lowers those above +cap (no longer one): saturated nodes, and those
+  // within two quanta of cap, bound nothing from above.
+  const Field& f = *field_;
+  if (v >= settings_.cap_m - 2 * f.quantum - 2 * kFieldSlack_m) return std::numeric_limits<double>::infinity();
+  return v + f.quantum + 2 * kFieldSlack_m + (p - node).norm();
 }
 
 bool EnvironmentGeometry::clear_of(const Vec3& p, double r) const {
   Vec3 node;
-  float v;
+  double v;
   if (!nearest_node(p, node, v)) {
     // Beyond the grid: clear when farther than r from the obstacles' box. Squared, without a root (the factor
     // covers the rounding of both squares).
@@ -647,7 +663,7 @@ bool EnvironmentGeometry::clear_of(const Vec3& p, double r) const {
 
 double EnvironmentGeometry::distance_lower_bound(const Vec3& p) const {
   Vec3 node;
-  float v;
+  double v;
   if (!nearest_node(p, node, v)) return field_->empty() ? 1e300 : box_distance(bounds_, p);
   return v - (p - node).norm();
 }

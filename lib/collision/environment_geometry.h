@@ -4,6 +4,7 @@
 /// bricks. Frame: world W. Lengths in metres. Thread-safe after construction (each brick is computed once,
 /// on first use).
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -109,13 +110,13 @@ class EnvironmentGeometry {
   struct Embree;
   void build_field() const;
   /// The node nearest p and the field's value there; false beyond the grid. Builds the field.
-  bool nearest_node(const Vec3& p, Vec3& node, float& value) const;
+  bool nearest_node(const Vec3& p, Vec3& node, double& value) const;
   /// The value at node (x, y, z), computed on first use. @pre the node is in the grid.
-  float field_value(int x, int y, int z) const;
+  double field_value(int x, int y, int z) const;
   /// Sets up brick b (holding node (x, y, z)) once, on first use; returns its values (NaN: not yet computed).
-  [[gnu::noinline]] float* set_up_brick(size_t b, int x, int y, int z) const;
+  [[gnu::noinline]] int16_t* set_up_brick(size_t b, int x, int y, int z) const;
   /// Computes node (x, y, z) of brick b into `slot` (its place in the brick's values) and returns it.
-  [[gnu::noinline]] float compute_node(size_t b, int x, int y, int z, float& slot) const;
+  [[gnu::noinline]] double compute_node(size_t b, int x, int y, int z, int16_t& slot) const;
 
   std::vector<ObstaclePiece> pieces_;
   /// Box and cylinder pieces answered in closed form (when there are few); every other piece is in the Embree

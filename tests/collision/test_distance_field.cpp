@@ -54,9 +54,12 @@ TEST(DistanceField, NodeValuesAreTheClampedSignedDistance) {
     const double expected = std::clamp(geometry.signed_distance(node, settings.cap_m), -settings.cap_m, settings.cap_m);
     near += std::abs(expected) < settings.cap_m;
     inside += expected < 0;
-    // The stored value: the clamped distance less a micrometre of slack, as a float.
-    EXPECT_EQ(geometry.distance_lower_bound(node), static_cast<double>(static_cast<float>(expected - 1e-6)))
-        << "node " << node.transpose();
+    // The stored value: the clamped distance less a micrometre of slack, rounded down to the field's quantum
+    // (cap / 32000: values are stored in 16 bits).
+    const double quantum = settings.cap_m / 32000;
+    const double stored = geometry.distance_lower_bound(node);
+    EXPECT_LE(stored, expected - 1e-6) << "node " << node.transpose();
+    EXPECT_GT(stored, expected - 1e-6 - quantum * (1 + 1e-9)) << "node " << node.transpose();
   }
   EXPECT_GT(near, 3000);
   EXPECT_GT(inside, 300);
