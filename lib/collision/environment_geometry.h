@@ -17,7 +17,8 @@ namespace anthroplan {
 struct DistanceFieldSettings {
   double resolution_m = 0.02;       ///< node spacing; coarsened when the grid would exceed max_nodes
   double margin_m = 0.3;            ///< the grid covers the obstacles' bounds grown by this
-  double cap_m = 0.3;               ///< field values saturate here (still valid lower bounds)
+  double cap_m = 0.3;               ///< field values saturate here (still valid lower bounds); they are
+                                    ///< stored to cap_m / 32000 (rounded down), so a larger cap is coarser
   size_t max_nodes = 64'000'000;    ///< virtual: nodes are computed in bricks, only where queried
 };
 
