@@ -28,36 +28,7 @@ std::vector<int> end_effectors(const CollisionWorld& world) {
   return out;
 }
 
-/// kUniformSamples points of the piecewise-linear motion at equal steps of `time` (its points' timestamps);
-/// none when it has fewer than two points or takes no time.
-std::vector<Eigen::VectorXd> uniform_time_samples(const std::vector<Eigen::VectorXd>& trajectory,
-                                                  const std::vector<double>& time) {
-  const int n = static_cast<int>(trajectory.size());
-  if (n < 2 || !(time.back() > 0)) return {};
-  std::vector<Eigen::VectorXd> u(PathMetrics::kUniformSamples);
-  int seg = 0;
-  for (int k = 0; k < PathMetrics::kUniformSamples; ++k) {
-    const double t = time.back() * k / (PathMetrics::kUniformSamples - 1);
-    while (seg + 2 < n && time[seg + 1] < t) ++seg;
-    const double span = time[seg + 1] - time[seg];
-    const double a = span > 0 ? std::clamp((t - time[seg]) / span, 0.0, 1.0) : 1.0;
-    u[k] = trajectory[seg] + a * (trajectory[seg + 1] - trajectory[seg]);
-  }
-  return u;
-}
-
-double squared_second_differences(const std::vector<Eigen::VectorXd>& u) {
-  double sum = 0;
-  for (size_t k = 1; k + 1 < u.size(); ++k) sum += (u[k + 1] - 2 * u[k] + u[k - 1]).squaredNorm();
-  return sum;
-}
-
 }  // namespace
-
-double smoothness_at_velocity_limits(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory) {
-  if (trajectory.empty()) return 0.0;
-  return squared_second_differences(uniform_time_samples(trajectory, timestamps_at_velocity_limits(figure, trajectory)));
-}
 
 std::vector<double> timestamps_at_velocity_limits(const Figure& f, const std::vector<Eigen::VectorXd>& trajectory) {
   Eigen::VectorXd inv_v(f.dof_count());
@@ -101,9 +72,20 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
   m.mean_clearance_m = n ? clearance_sum / n : 0.0;
   const std::vector<double> time = timestamps_at_velocity_limits(f, trajectory);
   m.duration_s = n ? time.back() : 0.0;
-  const std::vector<Eigen::VectorXd> u = uniform_time_samples(trajectory, time);
-  m.smoothness = squared_second_differences(u);
-  for (size_t k = 1; k + 2 < u.size(); ++k) m.jerk += (u[k + 2] - 3 * u[k + 1] + 3 * u[k] - u[k - 1]).squaredNorm();
+  // Uniform-time samples of the piecewise-linear motion.
+  if (n >= 2 && m.duration_s > 0) {
+    std::vector<Eigen::VectorXd> u(PathMetrics::kUniformSamples);
+    int seg = 0;
+    for (int k = 0; k < PathMetrics::kUniformSamples; ++k) {
+      const double t = m.duration_s * k / (PathMetrics::kUniformSamples - 1);
+      while (seg + 2 < n && time[seg + 1] < t) ++seg;
+      const double span = time[seg + 1] - time[seg];
+      const double a = span > 0 ? std::clamp((t - time[seg]) / span, 0.0, 1.0) : 1.0;
+      u[k] = trajectory[seg] + a * (trajectory[seg + 1] - trajectory[seg]);
+    }
+    for (size_t k = 1; k + 1 < u.size(); ++k) m.smoothness += (u[k + 1] - 2 * u[k] + u[k - 1]).squaredNorm();
+    for (size_t k = 1; k + 2 < u.size(); ++k) m.jerk += (u[k + 2] - 3 * u[k + 1] + 3 * u[k] - u[k - 1]).squaredNorm();
+  }
   // Reversals: per joint, sign changes between consecutive non-zero steps.
   for (int d = 0; d < f.dof_count(); ++d) {
     int last_sign = 0;

@@ -35,9 +35,6 @@ std::vector<double> timestamps_at_velocity_limits(const Figure& figure, const st
 constexpr double kClearanceTolerance_m = 5e-4;
 constexpr int kClearanceBudget = 3000;
 
-/// PathMetrics::smoothness of `trajectory` alone (no clearance: cheap).
-double smoothness_at_velocity_limits(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory);
-
 /// Measures `trajectory` (at least one point). Clearance uses CollisionWorld::clearance at every point.
 PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory);
 

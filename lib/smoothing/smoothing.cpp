@@ -10,7 +10,6 @@
 
 #include "collision/motion_bound.h"
 #include "core/parallel.h"
-#include "metrics/path_metrics.h"
 #include "smoothing/waypoint_problem.h"
 
 namespace anthroplan {
