@@ -153,7 +153,7 @@ struct EnvironmentGeometry::Embree {
 
 /// The distance field, computed lazily: in bricks of 8 x 8 x 8 nodes, each set up once on first use (which
 /// pieces can matter to its nodes, or its one value when it is saturated), and within a brick node by node,
-/// each on first use (NaN until then), by whichever thread needs it: a node's value does not depend on which
+/// each on first use (kUnset until then), by whichever thread needs it: a node's value does not depend on which
 /// thread computes it, nor when.
 struct EnvironmentGeometry::Field {
   static constexpr int kBrick = 8;

@@ -114,7 +114,7 @@ class EnvironmentGeometry {
   bool nearest_node(const Vec3& p, Vec3& node, double& value) const;
   /// The value at node (x, y, z), computed on first use. @pre the node is in the grid.
   double field_value(int x, int y, int z) const;
-  /// Sets up brick b (holding node (x, y, z)) once, on first use; returns its values (NaN: not yet computed).
+  /// Sets up brick b (holding node (x, y, z)) once, on first use; returns its values (Field::kUnset: not yet computed).
   [[gnu::noinline]] int16_t* set_up_brick(size_t b, int x, int y, int z) const;
   /// Computes node (x, y, z) of brick b into `slot` (its place in the brick's values) and returns it.
   [[gnu::noinline]] double compute_node(size_t b, int x, int y, int z, int16_t& slot) const;
