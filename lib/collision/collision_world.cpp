@@ -203,6 +203,9 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   for (const auto& bp : q.body_pairs_) q.pair_bodies_.insert(q.pair_bodies_.end(), {bp.moving, bp.other});
   std::sort(q.pair_bodies_.begin(), q.pair_bodies_.end());
   q.pair_bodies_.erase(std::unique(q.pair_bodies_.begin(), q.pair_bodies_.end()), q.pair_bodies_.end());
+  for (const PairEntry& e : entries) q.pair_links_.insert(q.pair_links_.end(), {e.a, e.b});
+  std::sort(q.pair_links_.begin(), q.pair_links_.end());
+  q.pair_links_.erase(std::unique(q.pair_links_.begin(), q.pair_links_.end()), q.pair_links_.end());
   return q;
 }
 
@@ -775,9 +778,19 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     // Refine only as far as needed to decide "farther than m".
     if (!refine || !(link_clearance(state, l, std::max(1e-4, 0.05 * m), 400).lower_m > m)) return false;
   }
+  // Each pair link's bound centre, posed once: a link takes part in many pairs (Baxter: 561 pairs, 42 links).
+  thread_local std::vector<Vec3> bound_centre_W;
+  if (bound_centre_W.size() < links_.size()) bound_centre_W.resize(links_.size());
+  for (int l : query.pair_links_)
+    bound_centre_W[l] = transform_point(state.X_WB[figure_.links()[l].body], links_[l].bound_B.center);
   for (auto [a, b] : query.self_pairs_) {
     const LinkGeometry &ga = links_[a], &gb = links_[b];
     if (ga.empty() || gb.empty()) continue;
+    // The bounds apart by more than any_m[a] + any_m[b] (>= pair_m) settle the pair before pair_m is looked up.
+    const double d2 = (bound_centre_W[a] - bound_centre_W[b]).squaredNorm();
+    const double radii = ga.bound_B.radius + gb.bound_B.radius;
+    const double loose = radii + margin_m[a] + margin_m[b];
+    if (d2 > loose * loose) continue;
     const double m = margins.pair_m(a, b);
     if (m == 0.0) {
       if (link_pair_conservative(state, a, b)) continue;
@@ -786,9 +799,8 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     }
     const Pose& X_WA = state.X_WB[figure_.links()[a].body];
     const Pose& X_WBb = state.X_WB[figure_.links()[b].body];
-    const double reach = ga.bound_B.radius + gb.bound_B.radius + m;
-    if ((transform_point(X_WA, ga.bound_B.center) - transform_point(X_WBb, gb.bound_B.center)).squaredNorm() > reach * reach)
-      continue;
+    const double reach = radii + m;
+    if (d2 > reach * reach) continue;
     const bool a_small = ga.bound_B.radius <= gb.bound_B.radius;
     const LinkGeometry& small_g = a_small ? ga : gb;
     const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);

@@ -55,6 +55,7 @@ class CollisionQuery {
   std::shared_ptr<const FixedBodies> fixed_bodies_ = std::make_shared<const FixedBodies>();
   std::vector<BodyPair> body_pairs_;
   std::vector<int> pair_bodies_;  // the bodies of body_pairs_, ascending, each once
+  std::vector<int> pair_links_;   // the links of self_pairs_ with geometry, ascending, each once
 };
 
 /// One colliding pair: a link and an obstacle (link_b = -1), or two links (obstacle = -1).
