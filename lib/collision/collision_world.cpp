@@ -491,7 +491,6 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
     if ((bound_centre_W[bp.moving] - bound_centre_W[bp.other]).squaredNorm() > reach * reach) continue;
     const Pose& X_WM = state.X_WB[bp.moving];
     const Pose& X_WO = state.X_WB[bp.other];
-    const Pose X_OM = relative_pose(X_WO, X_WM);
     const EnvironmentGeometry& other_field = body_field(bp.other);
     for (const auto& group : bp.groups) {
       const Sphere& lb = links_[group.link].bound_B;
@@ -499,7 +498,7 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
       // Apart from the other body's bound (cheaper than its field, which holds more).
       const double to_body = lb.radius + body_bound_[bp.other].radius;
       if ((lb_W - bound_centre_W[bp.other]).squaredNorm() > to_body * to_body) continue;
-      if (other_field.clear_of(transform_point(X_OM, lb.center), lb.radius)) continue;
+      if (other_field.clear_of(inverse_transform_point(X_WO, lb_W), lb.radius)) continue;
       for (int b : group.others) {
         const Sphere& ob = links_[b].bound_B;
         const double r = lb.radius + ob.radius;

@@ -31,6 +31,13 @@ inline Pose pose_from_xyz_rpy(const Vec3& xyz, const Vec3& rpy) {
               m[2] * x + m[6] * y + m[10] * z + m[14]);
 }
 
+/// X_AB^-1 * p_A: a point of frame A in frame B, without forming the inverse (the rotation transposed).
+[[gnu::always_inline]] inline Vec3 inverse_transform_point(const Pose& X_AB, const Vec3& p_A) {
+  const double* m = X_AB.matrix().data();
+  const double x = p_A.x() - m[12], y = p_A.y() - m[13], z = p_A.z() - m[14];
+  return Vec3(m[0] * x + m[1] * y + m[2] * z, m[4] * x + m[5] * y + m[6] * z, m[8] * x + m[9] * y + m[10] * z);
+}
+
 /// X_AB = X_WA^-1 * X_WB for rigid transforms, written out (transpose, no general inverse).
 inline Pose relative_pose(const Pose& X_WA, const Pose& X_WB) {
   Pose X_AB;
