@@ -373,6 +373,9 @@ bool CollisionWorld::link_pair_covers_clear(const FigureState& state, int a, int
   const LinkGeometry& small_g = a_small ? ga : gb;
   const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
   const EnvironmentGeometry& field = link_field(large);
+  // The whole link's bound first: one look-up, where the body's field (which holds the large link's body
+  // partners too) could not clear it.
+  if (field.clear_of(transform_point(X_LS, small_g.bound_B.center), small_g.bound_B.radius)) return true;
   return cover_clear(small_g.cover_B, [&](const Sphere& s) {
     const Vec3 c = transform_point(X_LS, s.center);
     return field.clear_of(c, s.radius) || field.ball_free(c, s.radius);
