@@ -200,12 +200,15 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
     if (groups.empty() || groups.back().link != e.a) groups.push_back({e.a, {}});
     groups.back().others.push_back(e.b);
   }
-  for (const auto& bp : q.body_pairs_) q.pair_bodies_.insert(q.pair_bodies_.end(), {bp.moving, bp.other});
-  std::sort(q.pair_bodies_.begin(), q.pair_bodies_.end());
-  q.pair_bodies_.erase(std::unique(q.pair_bodies_.begin(), q.pair_bodies_.end()), q.pair_bodies_.end());
-  for (const PairEntry& e : entries) q.pair_links_.insert(q.pair_links_.end(), {e.a, e.b});
-  std::sort(q.pair_links_.begin(), q.pair_links_.end());
-  q.pair_links_.erase(std::unique(q.pair_links_.begin(), q.pair_links_.end()), q.pair_links_.end());
+  // The bodies and links that take part in pairs, ascending, each once.
+  std::vector<char> in_pair(std::max(links_.size(), figure_.bodies().size()), 0);
+  for (const PairEntry& e : entries) in_pair[e.body_a] = in_pair[e.body_b] = 1;
+  for (size_t b = 0; b < figure_.bodies().size(); ++b)
+    if (in_pair[b]) q.pair_bodies_.push_back(static_cast<int>(b));
+  std::fill(in_pair.begin(), in_pair.end(), 0);
+  for (const PairEntry& e : entries) in_pair[e.a] = in_pair[e.b] = 1;
+  for (size_t l = 0; l < links_.size(); ++l)
+    if (in_pair[l]) q.pair_links_.push_back(static_cast<int>(l));
   return q;
 }
 

@@ -11,7 +11,6 @@
 #include <limits>
 #include <map>
 #include <memory>
-#include <set>
 #include <stdexcept>
 
 namespace anthroplan {
@@ -353,14 +352,16 @@ class Planner {
 
   /// The links and link pairs of query a that b does not check.
   CollisionQuery minus(const CollisionQuery& a, const CollisionQuery& b) const {
-    const std::set<int> b_links(b.environment_links().begin(), b.environment_links().end());
-    const std::set<std::pair<int, int>> b_pairs(b.self_pairs().begin(), b.self_pairs().end());
+    const size_t n = figure_.links().size();
+    std::vector<char> in_b_links(n, 0), in_b_pairs(n * n, 0);  // by link, by (first link) * n + second link
+    for (int l : b.environment_links()) in_b_links[l] = 1;
+    for (auto [x, y] : b.self_pairs()) in_b_pairs[x * n + y] = 1;
     std::vector<int> links;
     std::vector<std::pair<int, int>> pairs;
     for (int l : a.environment_links())
-      if (!b_links.count(l)) links.push_back(l);
+      if (!in_b_links[l]) links.push_back(l);
     for (const auto& pr : a.self_pairs())
-      if (!b_pairs.count(pr)) pairs.push_back(pr);
+      if (!in_b_pairs[pr.first * n + pr.second]) pairs.push_back(pr);
     return world_.make_query(std::move(links), std::move(pairs));
   }
 
