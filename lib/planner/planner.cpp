@@ -375,11 +375,15 @@ class Planner {
     bool unmoved_any = false, moved_any = false;
   };
   QuerySplit split_by_dofs(const CollisionQuery& query, const std::vector<int>& dofs) const {
-    auto moved = [&](int l) {
+    // Per link, once: whether one of the DOFs moves it (a link takes part in many pairs).
+    std::vector<char> moved_link(figure_.links().size(), 0);
+    for (size_t l = 0; l < moved_link.size(); ++l)
       for (int d : dofs)
-        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) return true;
-      return false;
-    };
+        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) {
+          moved_link[l] = 1;
+          break;
+        }
+    auto moved = [&](int l) { return moved_link[l] != 0; };
     std::vector<int> unmoved_links, moved_links;
     std::vector<std::pair<int, int>> unmoved_pairs, moved_pairs;
     for (int l : query.environment_links()) (moved(l) ? moved_links : unmoved_links).push_back(l);
