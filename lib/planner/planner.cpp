@@ -444,13 +444,13 @@ class Planner {
     const int kVariants = settings_.lookahead ? 2 * kPerMode : kPerMode;
     // Each group's last path found, for the variant that keeps away from it.
     std::vector<std::vector<std::vector<double>>> last_path(n);
-    // Per group, each cell's verdict for the group's own query (query_for(k, false): 0 unknown, 1 free, 2
-    // forbidden), shared by its lookahead guesses and its variants: it holds while the earlier groups'
-    // paths stay, so it is cleared whenever the group is reached from the one before.
-    std::vector<ZeroedArray<uint8_t>> own_verdicts(n);
-    // The same for the lookahead's links that no later joint with a motion of its own moves (start != goal):
-    // those are posed alike in every lookahead guess, so their verdict is shared by the guesses.
-    std::vector<ZeroedArray<uint8_t>> alike_verdicts(n);
+    // Per group, each cell's verdicts, two bits each (0 unknown, 1 free, 2 forbidden; one byte per cell, so
+    // that a grid's verdicts take few pages: a page's first touch costs about 12 us on this machine): bits 0-1
+    // for the group's own query (query_for(k, false)), shared by its lookahead guesses and its variants;
+    // bits 2-3 for the lookahead's links that no later joint with a motion of its own moves (start != goal),
+    // which every lookahead guess poses alike. They hold while the earlier groups' paths stay, so they are
+    // cleared whenever the group is reached from the one before.
+    std::vector<ZeroedArray<uint8_t>> verdicts(n);
     int k = 0;
     while (k < n) {
       if (seconds_since(t0) > settings_.time_limit_s) {
@@ -521,8 +521,8 @@ class Planner {
       // is forbidden whole, and a cell at a slice's t checks only what is left. Points that represent no
       // cell (the straight line's samples) check the whole query.
       const CollisionQuery& own_query = lookahead ? queries.own : query;
-      ZeroedArray<uint8_t>& own_verdict = own_verdicts[k];
-      if (by_parts && own_verdict.empty()) own_verdict.reset(static_cast<size_t>(grid.cell_count()));
+      ZeroedArray<uint8_t>& verdict = verdicts[k];
+      if (by_parts && verdict.empty()) verdict.reset(static_cast<size_t>(grid.cell_count()));
       std::vector<double> slice_t;
       std::vector<char> slice_blocked;
       const QuerySplit& split = queries.split;
@@ -544,8 +544,6 @@ class Planner {
       const QuerySplit& alike_rest = queries.alike_rest;
       const QuerySplit no_split;
       const QuerySplit& alike_slice = slice_t.empty() ? no_split : queries.alike_slice;
-      ZeroedArray<uint8_t>& alike_verdict = alike_verdicts[k];
-      if (lookahead && by_parts && alike_verdict.empty()) alike_verdict.reset(static_cast<size_t>(grid.cell_count()));
       // A cell's verdict from its own query and the guesses' common part alone (with `whole`, also the part
       // this guess moves and the slices it blocks): each verdict remembered per cell.
       auto cell_forbidden = [&](const std::vector<double>& p, bool whole) {
@@ -570,13 +568,12 @@ class Planner {
         configure(p, config);
         forward_kinematics(figure_, config, state);
         // Each cell is tested by one thread.
-        uint8_t& verdict = own_verdict[static_cast<size_t>(cell)];
-        if (verdict == 0) verdict = checker.in_collision(state, own_query) ? 2 : 1;
-        if (verdict == 2) return true;
+        uint8_t& known = verdict[static_cast<size_t>(cell)];
+        if ((known & 3) == 0) known |= checker.in_collision(state, own_query) ? 2 : 1;
+        if ((known & 3) == 2) return true;
         if (!lookahead) return false;
-        uint8_t& alike_v = alike_verdict[static_cast<size_t>(cell)];
-        if (alike_v == 0) alike_v = checker.in_collision(state, parts->unmoved) ? 2 : 1;
-        if (alike_v == 2) return true;
+        if ((known >> 2) == 0) known |= (checker.in_collision(state, parts->unmoved) ? 2 : 1) << 2;
+        if ((known >> 2) == 2) return true;
         return whole && checker.in_collision(state, parts->moved);
       };
       auto forbidden = [&](const std::vector<double>& p) { return cell_forbidden(p, true); };
@@ -722,8 +719,7 @@ class Planner {
         ++k;
         if (k < n) {
           variant[k] = pose_mode[k] = 0;
-          own_verdicts[k].reset(0);
-          alike_verdicts[k].reset(0);
+          verdicts[k].reset(0);
         }
         continue;
       }
