@@ -67,23 +67,33 @@ struct WaypointProblem {
   /// over the active DOFs: the direction from the obstacle point to the link point of the witness,
   /// through that point's Jacobian. `cutoff` when nothing is nearer.
   void clearances(const Eigen::VectorXd& q, std::vector<double>& value, std::vector<Eigen::VectorXd>* gradients) const {
-    const CollisionWorld& world = certifier->world();
     FigureState state;
-    forward_kinematics(world.figure(), q, state);
     std::vector<DistanceBound> b;
-    world.link_clearance_lower_bounds(state, moving, cutoff, b);
+    bounds_at(q, state, b);
     value.resize(b.size());
-    if (gradients) gradients->assign(b.size(), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(active.size())));
+    if (gradients) gradients->resize(b.size());
     for (size_t l = 0; l < b.size(); ++l) {
       value[l] = b[l].lower_m;
-      if (!gradients) continue;
-      const Vec3 d = b[l].link_point_W - b[l].obstacle_point_W;
-      if (b[l].link < 0 || d.norm() < 1e-12) continue;
-      const Vec3 p_L = link_pose(world.figure(), state, b[l].link).inverse() * b[l].link_point_W;
-      Eigen::RowVectorXd g = d.normalized().transpose() * point_jacobian(world.figure(), state, b[l].link, p_L);
-      if (b[l].link_point_inside) g = -g;  // a sphere's centre inside: the distance grows towards the surface point
-      for (size_t a = 0; a < active.size(); ++a) (*gradients)[l][a] = g[active[a]];
+      if (gradients) (*gradients)[l] = gradient_of(state, b[l]);
     }
+  }
+  /// The moving links' clearance lower bounds with their witnesses at q (posed into `state`).
+  void bounds_at(const Eigen::VectorXd& q, FigureState& state, std::vector<DistanceBound>& b) const {
+    const CollisionWorld& world = certifier->world();
+    forward_kinematics(world.figure(), q, state);
+    world.link_clearance_lower_bounds(state, moving, cutoff, b);
+  }
+  /// The gradient of one link's bound over the active DOFs (zero without a witness).
+  Eigen::VectorXd gradient_of(const FigureState& state, const DistanceBound& b) const {
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(active.size()));
+    const Vec3 d = b.link_point_W - b.obstacle_point_W;
+    if (b.link < 0 || d.norm() < 1e-12) return out;
+    const Figure& figure = certifier->world().figure();
+    const Vec3 p_L = link_pose(figure, state, b.link).inverse() * b.link_point_W;
+    Eigen::RowVectorXd g = d.normalized().transpose() * point_jacobian(figure, state, b.link, p_L);
+    if (b.link_point_inside) g = -g;  // a sphere's centre inside: the distance grows towards the surface point
+    for (size_t a = 0; a < active.size(); ++a) out[a] = g[active[a]];
+    return out;
   }
 
   /// Constraint i, one per point (the interior waypoints, then the segments' midpoints): the largest
@@ -92,18 +102,19 @@ struct WaypointProblem {
     const int m = static_cast<int>(P.size()), A = static_cast<int>(active.size()), n = vars();
     const int L = static_cast<int>(required.size());
     if (grad) std::fill(grad, grad + static_cast<size_t>(constraints()) * n, 0.0);
-    std::vector<double> value;
-    std::vector<Eigen::VectorXd> g;
+    FigureState state;
+    std::vector<DistanceBound> b;
     auto emit = [&](int point, const Eigen::VectorXd& q, std::initializer_list<std::pair<int, double>> waypoints) {
-      clearances(q, value, grad ? &g : nullptr);
+      bounds_at(q, state, b);
       int worst = 0;
       for (int l = 1; l < L; ++l)
-        if (required[l] - value[l] > required[worst] - value[worst]) worst = l;
-      result[point] = L ? required[worst] - value[worst] : -1.0;
+        if (required[l] - b[l].lower_m > required[worst] - b[worst].lower_m) worst = l;
+      result[point] = L ? required[worst] - b[worst].lower_m : -1.0;
       if (!grad || !L) return;
+      const Eigen::VectorXd g = gradient_of(state, b[worst]);  // only the worst link's: it alone is the constraint's
       for (const auto& [k, weight] : waypoints)
         if (k > 0 && k < m - 1)
-          for (int a = 0; a < A; ++a) grad[static_cast<size_t>(point) * n + (k - 1) * A + a] = -weight * g[worst][a];
+          for (int a = 0; a < A; ++a) grad[static_cast<size_t>(point) * n + (k - 1) * A + a] = -weight * g[a];
     };
     int point = 0;
     for (int k = 1; k + 1 < m; ++k) emit(point++, waypoint(x, k), {{k, 1.0}});
