@@ -256,6 +256,7 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
   for (size_t i = 0; i < pieces_.size(); ++i) {
     if (pieces_[i].closed_form()) continue;
     embree_empty_ = false;
+    embree_pieces_.push_back(static_cast<int>(i));
     const TriangleMesh& m = pieces_[i].mesh_W;
     RTCGeometry g = rtcNewGeometry(embree_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
@@ -442,9 +443,8 @@ bool EnvironmentGeometry::ball_free(const Vec3& p, double r) const {
   point_query(embree_->scene, p, r, extent_, any_within_callback, &s);
   if (s.hit) return false;
   // No surface within r: p is outside every other piece, or more than r deep inside one.
-  for (const ObstaclePiece& piece : pieces_) {
-    if (!piece.closed_form() && box_contains(piece.bounds, p) && piece_contains(piece, p)) return false;
-  }
+  for (int i : embree_pieces_)
+    if (box_contains(pieces_[i].bounds, p) && piece_contains(pieces_[i], p)) return false;
   return true;
 }
 
@@ -459,14 +459,26 @@ void EnvironmentGeometry::nearby_pieces(const Vec3& p, double max_m, std::vector
   }
   PerPieceState s{&pieces_, &embree_->geometry_piece, p, &hits};
   if (!embree_empty_) point_query(embree_->scene, p, max_m, extent_, per_piece_callback, &s);
-  // Keep only pieces truly within max_m; decide inside-ness for those.
+  // Keep the pieces truly within max_m, and those farther that contain p; decide inside-ness for those.
+  // (An Embree piece beyond max_m is known only to lie at least max_m away.)
   size_t kept = 0;
   for (auto& h : hits) {
-    if (h.distance_m > max_m) continue;
-    h.inside = piece_contains(pieces_[h.piece], p);
+    const ObstaclePiece& piece = pieces_[h.piece];
+    const bool near = h.distance_m <= max_m;
+    if (!near && !box_contains(piece.bounds, p)) continue;
+    h.inside = piece_contains(piece, p);
+    if (!near && !h.inside) continue;
+    if (!near && !piece.closed_form()) h.distance_m = max_m;
     hits[kept++] = h;
   }
   hits.resize(kept);
+  // A piece with no surface within max_m still holds p when p lies that deep inside it.
+  for (int i : embree_pieces_) {
+    const ObstaclePiece& piece = pieces_[i];
+    if (!box_contains(piece.bounds, p)) continue;
+    if (std::any_of(hits.begin(), hits.end(), [&](const PieceHit& h) { return h.piece == i; })) continue;
+    if (piece_contains(piece, p)) hits.push_back({i, max_m, p, true});
+  }
 }
 
 double EnvironmentGeometry::piece_signed_distance(int k, const Vec3& p, Vec3* closest_W) const {

@@ -77,7 +77,9 @@ class EnvironmentGeometry {
   bool ball_free(const Vec3& p, double r) const;
 
   /// Per obstacle piece within max_m of p: its index, the distance from p to the piece's surface, the nearest
-  /// point, and whether p is inside the piece. Unordered. O(log n + hits).
+  /// point, and whether p is inside the piece; and every piece that holds p, however deep (inside; for a mesh
+  /// piece whose surface lies beyond max_m, distance_m is max_m, a lower bound, and the nearest point p
+  /// itself). Unordered. O(log n + hits).
   struct PieceHit {
     int piece;
     double distance_m;
@@ -123,6 +125,8 @@ class EnvironmentGeometry {
   /// Box and cylinder pieces answered in closed form (when there are few); every other piece is in the Embree
   /// scene.
   std::vector<int> closed_form_pieces_;
+  /// The pieces in the Embree scene (every piece not answered in closed form).
+  std::vector<int> embree_pieces_;
   bool embree_empty_ = true;
   Aabb bounds_;
   double extent_ = 0.0;  ///< largest |coordinate| of the obstacles (for float rounding bounds)

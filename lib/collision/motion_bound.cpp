@@ -24,8 +24,25 @@ MotionBound::MotionBound(const CollisionWorld& world) {
     const Vec3 a_W = R_WP * J.X_PJ.linear() * J.axis;
     horizontal[j] = J.type == JointType::prismatic ? std::abs(a_W.z()) < 1e-12 : a_W.head<2>().norm() < 1e-12;
   }
+  // A prismatic joint's largest |value|: its limits, or for a mimic joint the range its leader's limits give it
+  // (multiplier * leader + offset, whatever the follower's own limits say; kinematics does not clamp it).
   auto travel = [&](const Joint& J) {
-    return J.type == JointType::prismatic ? std::max(std::abs(J.lower), std::abs(J.upper)) : 0.0;
+    if (J.type != JointType::prismatic) return 0.0;
+    double lo = J.lower, hi = J.upper;
+    std::vector<const Joint*> mimics;  // J and the mimic joints it follows, J first
+    for (const Joint* m = &J; m->mimic_leader >= 0; m = &joints[m->mimic_leader]) mimics.push_back(m);
+    if (!mimics.empty()) {
+      const Joint& leader = joints[mimics.back()->mimic_leader];
+      lo = leader.lower;
+      hi = leader.upper;
+      for (auto m = mimics.rbegin(); m != mimics.rend(); ++m) {
+        const double a = (*m)->mimic_multiplier * lo + (*m)->mimic_offset;
+        const double b = (*m)->mimic_multiplier * hi + (*m)->mimic_offset;
+        lo = std::min(a, b);
+        hi = std::max(a, b);
+      }
+    }
+    return std::max(std::abs(lo), std::abs(hi));
   };
   const size_t links = figure.links().size();
   chain_offset_.assign(1, 0);

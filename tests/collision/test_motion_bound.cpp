@@ -32,37 +32,74 @@ std::shared_ptr<const Figure> our_figure(const std::string& name, BaseSpec::Type
   return std::make_shared<const Figure>(load_figure(fs));
 }
 
-TEST(MotionBound, NoPointMovesFartherThanItsMarginAlongRandomSegments) {
-  for (const auto& [name, base] : {std::pair{"human", BaseSpec::Type::planar_z}, std::pair{"bomb_robot", BaseSpec::Type::planar}}) {
-    SCOPED_TRACE(name);
-    const auto figure = our_figure(name, base);
-    const CollisionWorld world(*figure, Environment{});
-    const MotionBound bound(world);
-    Rng rng(7);
-    FigureState sa, ss;
-    LinkMargins margins;
-    int checked = 0;
-    for (int trial = 0; trial < 200; ++trial) {
-      const Eigen::VectorXd a = figure->random_configuration(rng);
-      Eigen::VectorXd b = figure->random_configuration(rng);
-      const double scale = trial % 2 ? 0.05 : 1.0;  // short and long segments
-      b = a + scale * (b - a);
-      bound.link_margins((b - a).cwiseAbs(), margins);
-      forward_kinematics(*figure, a, sa);
-      for (int k = 1; k <= 8; ++k) {
-        forward_kinematics(*figure, a + (b - a) * (k / 8.0), ss);
-        for (size_t l = 0; l < figure->links().size(); ++l) {
-          const auto pa = link_points(*figure, sa, static_cast<int>(l));
-          const auto ps = link_points(*figure, ss, static_cast<int>(l));
-          for (size_t v = 0; v < pa.size(); ++v, ++checked) {
-            ASSERT_LE((ps[v] - pa[v]).norm(), margins.any_m[l] + 1e-12) << figure->links()[l].name;
-            ASSERT_LE(std::abs(ps[v].z() - pa[v].z()), margins.vertical_m[l] + 1e-12) << figure->links()[l].name;
-          }
+/// Along random segments (short and long) of `figure`, no vertex of any link's collision polyhedra moves
+/// farther than its link's margin, in any direction or vertically. Returns the number of vertex positions checked.
+int expect_no_point_outruns_its_margin(const std::shared_ptr<const Figure>& figure, uint64_t seed, int trials) {
+  const CollisionWorld world(*figure, Environment{});
+  const MotionBound bound(world);
+  Rng rng(seed);
+  FigureState sa, ss;
+  LinkMargins margins;
+  int checked = 0;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Eigen::VectorXd a = figure->random_configuration(rng);
+    Eigen::VectorXd b = figure->random_configuration(rng);
+    const double scale = trial % 2 ? 0.05 : 1.0;  // short and long segments
+    b = a + scale * (b - a);
+    bound.link_margins((b - a).cwiseAbs(), margins);
+    forward_kinematics(*figure, a, sa);
+    for (int k = 1; k <= 8; ++k) {
+      forward_kinematics(*figure, a + (b - a) * (k / 8.0), ss);
+      for (size_t l = 0; l < figure->links().size(); ++l) {
+        const auto pa = link_points(*figure, sa, static_cast<int>(l));
+        const auto ps = link_points(*figure, ss, static_cast<int>(l));
+        for (size_t v = 0; v < pa.size(); ++v, ++checked) {
+          EXPECT_LE((ps[v] - pa[v]).norm(), margins.any_m[l] + 1e-12) << figure->links()[l].name;
+          EXPECT_LE(std::abs(ps[v].z() - pa[v].z()), margins.vertical_m[l] + 1e-12) << figure->links()[l].name;
+          if (::testing::Test::HasFailure()) return checked;
         }
       }
     }
-    EXPECT_GT(checked, 10000);
   }
+  return checked;
+}
+
+TEST(MotionBound, NoPointMovesFartherThanItsMarginAlongRandomSegments) {
+  for (const auto& [name, base] : {std::pair{"human", BaseSpec::Type::planar_z}, std::pair{"bomb_robot", BaseSpec::Type::planar}}) {
+    SCOPED_TRACE(name);
+    EXPECT_GT(expect_no_point_outruns_its_margin(our_figure(name, base), 7, 200), 10000);
+  }
+}
+
+TEST(MotionBound, AMimicFingerReachesAsFarAsItsLeaderTakesIt) {
+  // The follower finger mimics the leader at twice its value: it slides out to 0.08 m, beyond its own limits
+  // (0 to 0.04 m, which kinematics does not apply to a mimic joint). The wrist's reach to it must count 0.08.
+  const char* urdf = R"(<?xml version="1.0"?>
+<robot name="gripper">
+  <link name="base"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <link name="palm"><collision><origin xyz="0.05 0 0"/><geometry><box size="0.1 0.04 0.04"/></geometry></collision></link>
+  <link name="finger"><collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision></link>
+  <link name="follower"><collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision></link>
+  <joint name="wrist" type="revolute"><parent link="base"/><child link="palm"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <joint name="slide" type="prismatic"><parent link="palm"/><child link="finger"/><origin xyz="0.1 0 0"/><axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="1" velocity="1"/></joint>
+  <joint name="slide_mimic" type="prismatic"><parent link="palm"/><child link="follower"/><origin xyz="0.1 0.02 0"/><axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="1" velocity="1"/><mimic joint="slide" multiplier="2" offset="0"/></joint>
+</robot>
+)";
+  test::TempDir dir;
+  FigureSource fs;
+  fs.urdf_path = dir.file("gripper.urdf", urdf);
+  const auto figure = std::make_shared<const Figure>(load_figure(fs));
+  ASSERT_EQ(figure->dof_count(), 2);
+  EXPECT_GT(expect_no_point_outruns_its_margin(figure, 11, 400), 10000);
+  // Directly: the wrist turning by 0.2 rad with the fingers out moves the follower's far corner by at least
+  // 2 sin(0.1) * |its distance from the wrist axis| > 2 sin(0.1) * 0.185 m.
+  const CollisionWorld world(*figure, Environment{});
+  const MotionBound bound(world);
+  LinkMargins margins;
+  Eigen::VectorXd dq(2);
+  dq << 0.2, 0.0;
+  bound.link_margins(dq, margins);
+  EXPECT_GT(margins.any_m[figure->find_link("follower")], 2 * std::sin(0.1) * 0.185);
 }
 
 TEST(MotionBound, NoPairOfPointsOnTwoLinksComesNearerThanTheirPairMarginAllows) {
@@ -287,6 +324,44 @@ TEST(PathCertifier, ATrajectoryThroughAnObstacleNamesTheSegmentAndThePair) {
   EXPECT_FALSE(c.contact.empty());
   const TrajectoryCertificate ends = certify_trajectory(certifier, {p.start});
   EXPECT_TRUE(ends.certified);
+}
+
+TEST(PathCertifier, ALinkBuriedDeepInAnObstacleAtBothEndsIsACollision) {
+  // A box far larger than the link holds it at both ends of a short segment: no obstacle surface lies
+  // within the link's bound and margin, so only an inside test can tell. Checked for boxes answered in closed
+  // form and for the same box as a mesh (an Embree piece).
+  const auto figure = our_figure("human", BaseSpec::Type::planar_z);
+  const int link = figure->find_link("head");
+  ASSERT_GE(link, 0);
+  const Eigen::VectorXd a = figure->neutral_configuration();
+  Eigen::VectorXd b = a;
+  b[figure->find_dof("base_x")] += 0.01;
+  FigureState state;
+  forward_kinematics(*figure, a, state);
+  Pose X_WO = Pose::Identity();
+  X_WO.translation() = link_pose(*figure, state, link).translation();
+  for (bool as_mesh : {false, true}) {
+    SCOPED_TRACE(as_mesh ? "mesh" : "box");
+    const Shape box = Shape::box(Vec3(2, 2, 2));
+    const Shape shape =
+        as_mesh ? Shape::from_mesh(std::make_shared<const TriangleMesh>(circumscribing_polyhedron(box)), "block") : box;
+    Environment env;
+    env.obstacles.push_back({"block", {{shape, X_WO}}});
+    const CollisionWorld world(*figure, env);
+    const CollisionQuery query = world.make_query({link}, {});
+    const PathCertifier certifier(world, query, 0.01);
+    EXPECT_TRUE(world.in_collision_exact(state, query));
+    EXPECT_FALSE(certifier.segment(a, b).free);
+    EXPECT_FALSE(certifier.segment_free(a, b));
+    const TrajectoryCertificate c = certify_trajectory(certifier, {a, b});
+    EXPECT_FALSE(c.certified);
+    // The environment's piece query names the piece that holds the link's origin, however deep.
+    std::vector<EnvironmentGeometry::PieceHit> hits;
+    world.environment_geometry().nearby_pieces(X_WO.translation(), 0.05, hits);
+    ASSERT_EQ(hits.size(), 1u);
+    EXPECT_TRUE(hits[0].inside);
+    EXPECT_GE(hits[0].distance_m, 0.05);
+  }
 }
 
 TEST(PathCertifier, SegmentFreeForAQueryChecksThatQueryAlone) {
