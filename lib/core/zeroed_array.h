@@ -45,6 +45,23 @@ class ZeroedArray {
     release();
     allocate(n);
   }
+  /// At least n values: the first size() keep theirs (and the pages they have), the rest are zero. A mapped
+  /// array grows in place or moves its pages (mremap), so that what was touched need not be touched again.
+  void grow(size_t n) {
+    if (n <= n_) return;
+    const size_t bytes = n * sizeof(T);
+    if (mapped_) {
+      void* p = mremap(data_, bytes_, bytes, MREMAP_MAYMOVE);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      data_ = static_cast<T*>(p);
+      n_ = n;
+      bytes_ = bytes;
+      return;
+    }
+    ZeroedArray bigger(n);
+    if (n_) std::memcpy(static_cast<void*>(bigger.data_), data_, bytes_);
+    *this = std::move(bigger);
+  }
   size_t size() const { return n_; }
   bool empty() const { return n_ == 0; }
   T& operator[](size_t i) { return data_[i]; }

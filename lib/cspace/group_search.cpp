@@ -150,9 +150,9 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   thread_local ZeroedArray<int64_t> parent_fwd, parent_bwd;
   const size_t n = static_cast<size_t>(grid.cell_count());
   for (auto* g : {&g_fwd, &g_bwd})
-    if (g->size() < n) g->reset(n);
+    if (g->size() < n) g->grow(n);
   for (auto* p : {&parent_fwd, &parent_bwd})
-    if (p->size() < n) p->reset(n);
+    if (p->size() < n) p->grow(n);
   Side fwd{grid.coords(goal), g_fwd, parent_fwd, {}, {}, +1};
   Side bwd{grid.coords(start), g_bwd, parent_bwd, {}, {}, -1};
   struct Reset {

@@ -46,5 +46,22 @@ TEST(ZeroedArray, CopiesAreDeepAndMovesTakeTheValues) {
   EXPECT_TRUE(c.empty());
 }
 
+TEST(ZeroedArray, GrowingKeepsTheValuesAndAddsZeros) {
+  // From the heap to the heap, from the heap to a mapping, and a mapping grown (mremap).
+  for (auto [from, to] : {std::pair{size_t{100}, size_t{1000}}, std::pair{size_t{1000}, size_t{1} << 16},
+                          std::pair{size_t{1} << 16, size_t{1} << 20}}) {
+    ZeroedArray<int64_t> a(from);
+    for (size_t i = 0; i < from; i += 7) a[i] = static_cast<int64_t>(i) + 1;
+    a.grow(to);
+    ASSERT_EQ(a.size(), to);
+    for (size_t i = 0; i < from; ++i) ASSERT_EQ(a[i], i % 7 == 0 ? static_cast<int64_t>(i) + 1 : 0) << "index " << i;
+    for (size_t i = from; i < to; i += 13) ASSERT_EQ(a[i], 0) << "index " << i;
+    a[to - 1] = -1;
+    EXPECT_EQ(a[to - 1], -1);
+    a.grow(from);  // never shrinks
+    EXPECT_EQ(a.size(), to);
+  }
+}
+
 }  // namespace
 }  // namespace anthroplan
