@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <queue>
 #include <tuple>
@@ -52,6 +53,37 @@ bool cover_clear(const SphereCover& cover, Clear clear) {
       if (!clear(child)) return false;
   }
   return true;
+}
+
+/// Two doubles, and two 64-bit lane masks (GCC's vector extensions: SIMD where the target has it, the same
+/// IEEE operations lane by lane either way).
+using Double2 = double __attribute__((vector_size(16)));
+using Mask2 = int64_t __attribute__((vector_size(16)));
+constexpr uint32_t kLanes = 2;
+/// From this many partner tests in a body pair on, a look-up of the moving body's bound in the other body's
+/// distance field goes first (it costs about as much as that many tests, and mostly settles them all).
+constexpr uint32_t kFieldLookupPartners = 16;
+
+inline Double2 load2(const double* p) {
+  Double2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+/// Whether each of n spheres (centres x, y, z; squared reaches r2) has its centre within its reach of c:
+/// near[k] = -1 when |c - centre_k|^2 <= r2[k], else 0. Returns whether any does.
+/// @pre n is a multiple of kLanes (padding entries have r2 < 0).
+bool bounds_near(const double* x, const double* y, const double* z, const double* r2, uint32_t n, const Vec3& c,
+                 int64_t* near) {
+  const Double2 cx = {c.x(), c.x()}, cy = {c.y(), c.y()}, cz = {c.z(), c.z()};
+  Mask2 any = {0, 0};
+  for (uint32_t k = 0; k < n; k += kLanes) {
+    const Double2 dx = load2(x + k) - cx, dy = load2(y + k) - cy, dz = load2(z + k) - cz;
+    const Mask2 hit = dx * dx + dy * dy + dz * dz <= load2(r2 + k);
+    std::memcpy(near + k, &hit, sizeof hit);
+    any |= hit;
+  }
+  return (any[0] | any[1]) != 0;
 }
 
 }  // namespace
@@ -181,6 +213,14 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
     int body_a, body_b, a, b;
   };
   std::vector<PairEntry> entries;
+  // Pads the partner arrays to a multiple of kLanes with entries that are never near (negative reach).
+  auto pad_partners = [&q] {
+    while (q.partner_link_.size() % kLanes != 0) {
+      for (auto* v : {&q.partner_x_, &q.partner_y_, &q.partner_z_}) v->push_back(0.0);
+      q.partner_reach2_.push_back(-1.0);
+      q.partner_link_.push_back(-1);
+    }
+  };
   for (auto [a, b] : q.self_pairs_) {
     if (links_[a].empty() || links_[b].empty()) continue;
     int ba = figure_.links()[a].body, bb = figure_.links()[b].body;
@@ -193,13 +233,31 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   std::stable_sort(entries.begin(), entries.end(), [](const PairEntry& x, const PairEntry& y) {
     return std::tie(x.body_a, x.body_b, x.a) < std::tie(y.body_a, y.body_b, y.a);
   });
+  // Squared reaches, widened by a relative 1e-12 so that the rounding of the posed distances never calls
+  // touching bounds apart.
+  auto reach2 = [](double ra, double rb) { return (ra + rb) * (ra + rb) * (1 + 1e-12); };
   for (const PairEntry& e : entries) {
     if (q.body_pairs_.empty() || q.body_pairs_.back().moving != e.body_a || q.body_pairs_.back().other != e.body_b)
-      q.body_pairs_.push_back({e.body_a, e.body_b, {}});
-    auto& groups = q.body_pairs_.back().groups;
-    if (groups.empty() || groups.back().link != e.a) groups.push_back({e.a, {}});
-    groups.back().others.push_back(e.b);
+      q.body_pairs_.push_back({e.body_a, e.body_b, reach2(body_bound_[e.body_a].radius, body_bound_[e.body_b].radius),
+                               static_cast<uint32_t>(q.groups_.size()), 0, 0});
+    CollisionQuery::BodyPair& bp = q.body_pairs_.back();
+    if (bp.group_count == 0 || q.groups_.back().link != e.a) {
+      pad_partners();
+      const Sphere& lb = links_[e.a].bound_B;
+      q.groups_.push_back({e.a, lb.center, reach2(lb.radius, body_bound_[e.body_b].radius),
+                           static_cast<uint32_t>(q.partner_link_.size()), 0});
+      ++bp.group_count;
+    }
+    const Sphere &lb = links_[e.a].bound_B, &ob = links_[e.b].bound_B;
+    q.partner_x_.push_back(ob.center.x());
+    q.partner_y_.push_back(ob.center.y());
+    q.partner_z_.push_back(ob.center.z());
+    q.partner_reach2_.push_back(reach2(lb.radius, ob.radius));
+    q.partner_link_.push_back(e.b);
+    ++q.groups_.back().count;
+    ++bp.partners;
   }
+  pad_partners();
   // The bodies and links that take part in pairs, ascending, each once.
   std::vector<char> in_pair(std::max(links_.size(), figure_.bodies().size()), 0);
   for (const PairEntry& e : entries) in_pair[e.body_a] = in_pair[e.body_b] = 1;
@@ -276,7 +334,6 @@ void CollisionWorld::prepare() const {
   env_->field_resolution();
   for (size_t l = 0; l < links_.size(); ++l)
     if (!links_[l].empty()) link_field(static_cast<int>(l)).field_resolution();
-  for (const auto& bp : full_.body_pairs_) body_field(bp.other).field_resolution();
 }
 
 const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].cover_B.spheres; }
@@ -492,23 +549,29 @@ bool CollisionWorld::run_fast(const FigureState& state, const CollisionQuery& qu
   thread_local std::vector<Vec3> bound_centre_W;
   if (bound_centre_W.size() < body_bound_.size()) bound_centre_W.resize(body_bound_.size());
   for (int b : query.pair_bodies_) bound_centre_W[b] = transform_point(state.X_WB[b], body_bound_[b].center);
+  thread_local std::vector<int64_t> near;  // per partner of a group: its bound meets the group link's
   for (const auto& bp : query.body_pairs_) {
-    const double reach = body_bound_[bp.moving].radius + body_bound_[bp.other].radius;
-    if ((bound_centre_W[bp.moving] - bound_centre_W[bp.other]).squaredNorm() > reach * reach) continue;
-    const Pose& X_WM = state.X_WB[bp.moving];
-    const Pose& X_WO = state.X_WB[bp.other];
-    const EnvironmentGeometry& other_field = body_field(bp.other);
-    for (const auto& group : bp.groups) {
-      const Sphere& lb = links_[group.link].bound_B;
-      const Vec3 lb_W = transform_point(X_WM, lb.center);  // as bounds_apart poses it, once for the group
-      // Apart from the other body's bound (cheaper than its field, which holds more).
-      const double to_body = lb.radius + body_bound_[bp.other].radius;
-      if ((lb_W - bound_centre_W[bp.other]).squaredNorm() > to_body * to_body) continue;
-      if (other_field.clear_of(inverse_transform_point(X_WO, lb_W), lb.radius)) continue;
-      for (int b : group.others) {
-        const Sphere& ob = links_[b].bound_B;
-        const double r = lb.radius + ob.radius;
-        if ((lb_W - transform_point(X_WO, ob.center)).squaredNorm() > r * r) continue;  // bounds_apart
+    if ((bound_centre_W[bp.moving] - bound_centre_W[bp.other]).squaredNorm() > bp.reach2) continue;
+    // In the other body's frame its links' bounds are constants: only the moving links' bounds are posed.
+    const Pose X_OM = relative_pose(state.X_WB[bp.other], state.X_WB[bp.moving]);
+    const Vec3& other_centre = body_bound_[bp.other].center;
+    // Many partner tests to come: one look-up in the other body's own distance field may settle them all.
+    const EnvironmentGeometry* other_field = bp.partners >= kFieldLookupPartners ? &body_field(bp.other) : nullptr;
+    if (other_field &&
+        other_field->clear_of(transform_point(X_OM, body_bound_[bp.moving].center), body_bound_[bp.moving].radius))
+      continue;
+    for (uint32_t g = bp.first_group; g < bp.first_group + bp.group_count; ++g) {
+      const CollisionQuery::LinkGroup& group = query.groups_[g];
+      const Vec3 c = transform_point(X_OM, group.centre_M);
+      if ((c - other_centre).squaredNorm() > group.to_body2) continue;  // apart from the other body's bound
+      const uint32_t padded = (group.count + kLanes - 1) / kLanes * kLanes;
+      if (near.size() < padded) near.resize(padded);
+      if (!bounds_near(&query.partner_x_[group.first], &query.partner_y_[group.first], &query.partner_z_[group.first],
+                       &query.partner_reach2_[group.first], padded, c, near.data()))
+        continue;
+      for (uint32_t k = 0; k < group.count; ++k) {
+        if (!near[k]) continue;  // bounds_apart
+        const int b = query.partner_link_[group.first + k];
         if (link_pair_covers_clear(state, group.link, b)) continue;
         if (fallback && (link_pair_certain(state, group.link, b) || link_pair_certain(state, b, group.link))) return true;
         const HullRelation hull = link_pair_hull_relation(state, group.link, b);

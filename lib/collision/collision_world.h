@@ -41,10 +41,6 @@ class CollisionQuery {
   std::vector<int> env_links_;
   std::vector<std::pair<int, int>> self_pairs_;
   struct BodyCheck { int body; std::vector<int> links; };        // links of one body checked against the world
-  /// Link pairs between two bodies, grouped by the link of the `moving` body (the one with the smaller
-  /// bound), so that one look-up in the `other` body's own distance field can clear a whole group.
-  struct LinkGroup { int link; std::vector<int> others; };
-  struct BodyPair { int moving, other; std::vector<LinkGroup> groups; };
   std::vector<BodyCheck> env_bodies_;
   /// Per env_bodies_ entry, whether it is a body fixed to the world that the first check found free (it is
   /// posed the same in every state); shared by the query's copies.
@@ -53,7 +49,27 @@ class CollisionQuery {
     mutable std::vector<char> settled_free;
   };
   std::shared_ptr<const FixedBodies> fixed_bodies_ = std::make_shared<const FixedBodies>();
+  /// The self pairs between two bodies, walked in the frame of the `other` body (the one with the larger
+  /// bound), where its links' bounds are constants: per link of the `moving` body (a group), its bound in the
+  /// moving body's frame and its partners' bounds as a structure of arrays (so that the tests vectorize).
+  /// Squared distances: reach2 is (r_moving + r_other)^2 of the two body bounds, to_body2 that of the group's
+  /// link bound and the other body's bound, partner_reach2 that of the two link bounds.
+  struct LinkGroup {
+    int link;
+    Vec3 centre_M;
+    double to_body2;
+    uint32_t first, count;  // its partners: partner_*_[first, first + count)
+  };
+  struct BodyPair {
+    int moving, other;
+    double reach2;
+    uint32_t first_group, group_count;  // groups_[first_group, first_group + group_count)
+    uint32_t partners;                  // over its groups
+  };
   std::vector<BodyPair> body_pairs_;
+  std::vector<LinkGroup> groups_;
+  std::vector<double> partner_x_, partner_y_, partner_z_, partner_reach2_;  // other body's frame
+  std::vector<int> partner_link_;
   std::vector<int> pair_bodies_;  // the bodies of body_pairs_, ascending, each once
   std::vector<int> pair_links_;   // the links of self_pairs_ with geometry, ascending, each once
 };

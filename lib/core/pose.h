@@ -38,12 +38,24 @@ inline Pose pose_from_xyz_rpy(const Vec3& xyz, const Vec3& rpy) {
   return Vec3(m[0] * x + m[1] * y + m[2] * z, m[4] * x + m[5] * y + m[6] * z, m[8] * x + m[9] * y + m[10] * z);
 }
 
-/// X_AB = X_WA^-1 * X_WB for rigid transforms, written out (transpose, no general inverse).
-inline Pose relative_pose(const Pose& X_WA, const Pose& X_WB) {
+/// X_AB = X_WA^-1 * X_WB for rigid transforms, written out (transpose, no general inverse): entry (i, j) of
+/// the rotation is column i of R_WA dotted with column j of R_WB.
+[[gnu::always_inline]] inline Pose relative_pose(const Pose& X_WA, const Pose& X_WB) {
+  const double* a = X_WA.matrix().data();
+  const double* b = X_WB.matrix().data();
   Pose X_AB;
-  X_AB.linear().noalias() = X_WA.linear().transpose() * X_WB.linear();
-  X_AB.translation().noalias() = X_WA.linear().transpose() * (X_WB.translation() - X_WA.translation());
-  X_AB.makeAffine();
+  double* m = X_AB.matrix().data();
+  const double d[3] = {b[12] - a[12], b[13] - a[13], b[14] - a[14]};
+  for (int i = 0; i < 3; ++i) {
+    const double* ai = a + 4 * i;
+    for (int j = 0; j < 3; ++j) {
+      const double* bj = b + 4 * j;
+      m[4 * j + i] = ai[0] * bj[0] + ai[1] * bj[1] + ai[2] * bj[2];
+    }
+    m[12 + i] = ai[0] * d[0] + ai[1] * d[1] + ai[2] * d[2];
+    m[4 * i + 3] = 0.0;
+  }
+  m[15] = 1.0;
   return X_AB;
 }
 
