@@ -1,6 +1,7 @@
 #include "collision/collision_world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <tuple>
 
 #include "collision/hull_separation.h"
+#include "core/simd.h"
 #include "geometry/exact_geometry.h"
 
 namespace anthroplan {
@@ -43,39 +45,40 @@ bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, con
   return false;
 }
 
-/// True when `clear` clears every sphere of the cover, or else every child of each sphere it cannot clear.
+/// Marks a child sphere in cover_clear_indexed's calls: it has no index of its own.
+constexpr size_t kChildSphere = ~size_t{0};
+
+/// True when `clear(sphere, i)` clears every sphere i of the cover, or else every child of each sphere it
+/// cannot clear (those called with i = kChildSphere).
 template <class Clear>
-bool cover_clear(const SphereCover& cover, Clear clear) {
+bool cover_clear_indexed(const SphereCover& cover, Clear clear) {
   for (size_t i = 0; i < cover.spheres.size(); ++i) {
-    if (clear(cover.spheres[i])) continue;
+    if (clear(cover.spheres[i], i)) continue;
     if (cover.children[i].empty()) return false;
     for (const Sphere& child : cover.children[i])
-      if (!clear(child)) return false;
+      if (!clear(child, kChildSphere)) return false;
   }
   return true;
 }
 
-/// Two doubles, and two 64-bit lane masks (GCC's vector extensions: SIMD where the target has it, the same
-/// IEEE operations lane by lane either way).
-using Double2 = double __attribute__((vector_size(16)));
-using Mask2 = int64_t __attribute__((vector_size(16)));
-constexpr uint32_t kLanes = 2;
+/// True when `clear(sphere)` clears every sphere of the cover, or else every child of each sphere it cannot
+/// clear.
+template <class Clear>
+bool cover_clear(const SphereCover& cover, Clear clear) {
+  return cover_clear_indexed(cover, [&](const Sphere& s, size_t) { return clear(s); });
+}
+
+constexpr uint32_t kLanes = 2;  // core/simd.h
 /// From this many partner tests in a body pair on, a look-up of the moving body's bound in the other body's
 /// distance field goes first (it costs about as much as that many tests, and mostly settles them all).
 constexpr uint32_t kFieldLookupPartners = 16;
-
-inline Double2 load2(const double* p) {
-  Double2 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 
 /// Whether each of n spheres (centres x, y, z; squared reaches r2) has its centre within its reach of c:
 /// near[k] = -1 when |c - centre_k|^2 <= r2[k], else 0. Returns whether any does.
 /// @pre n is a multiple of kLanes (padding entries have r2 < 0).
 bool bounds_near(const double* x, const double* y, const double* z, const double* r2, uint32_t n, const Vec3& c,
                  int64_t* near) {
-  const Double2 cx = {c.x(), c.x()}, cy = {c.y(), c.y()}, cz = {c.z(), c.z()};
+  const Double2 cx = splat2(c.x()), cy = splat2(c.y()), cz = splat2(c.z());
   Mask2 any = {0, 0};
   for (uint32_t k = 0; k < n; k += kLanes) {
     const Double2 dx = load2(x + k) - cx, dy = load2(y + k) - cy, dz = load2(z + k) - cz;
@@ -86,7 +89,47 @@ bool bounds_near(const double* x, const double* y, const double* z, const double
   return (any[0] | any[1]) != 0;
 }
 
+/// Balls known to be free of a world's environment, one slot per sphere that the fast path looks up in the
+/// environment's field (each body's bound, each link's cover spheres), per thread: neighbouring
+/// configurations (a grid's cells, a segment's pieces) move a link little, and a sphere inside the ball its
+/// slot last recorded is free without a look-up. Keyed by the world's serial number (never reused, unlike
+/// an address). Only the tier that decides changes, never an answer.
+struct FreeBalls {
+  uint64_t world = 0;
+  std::vector<std::array<double, 4>> balls;  // centre x, y, z (world frame, m) and radius; radius < 0: none
+};
+
+FreeBalls& free_balls(uint64_t world, size_t slots) {
+  constexpr size_t kWorlds = 4;  // the worlds a thread alternates between (a planner's and a linkage's, ...)
+  thread_local std::array<FreeBalls, kWorlds> caches;
+  thread_local size_t next = 0;
+  for (FreeBalls& c : caches)
+    if (c.world == world) return c;
+  FreeBalls& c = caches[next++ % kWorlds];
+  c.world = world;
+  c.balls.assign(slots, {0.0, 0.0, 0.0, -1.0});
+  return c;
+}
+
+/// Whether the sphere (c, r) lies inside the slot's ball, with a relative 1e-12 to spare for rounding.
+[[gnu::always_inline]] inline bool inside_ball(const std::array<double, 4>& ball, const Vec3& c, double r) {
+  const double room = ball[3] - r;
+  if (!(room > 0)) return false;
+  const double dx = c.x() - ball[0], dy = c.y() - ball[1], dz = c.z() - ball[2];
+  return dx * dx + dy * dy + dz * dz < room * room * (1 - 1e-12);
+}
+
 }  // namespace
+
+/// The sphere (c, r) is clear of the environment by its slot's ball or, failing that, by the field (whose
+/// lower bound then becomes the slot's ball).
+bool CollisionWorld::clear_of_env(const Vec3& c, double r, std::array<double, 4>& ball) const {
+  if (inside_ball(ball, c, r)) return true;
+  const double free_m = env_->distance_lower_bound(c) - 1e-9;
+  if (!(free_m > r)) return false;
+  ball = {c.x(), c.y(), c.z(), free_m};
+  return true;
+}
 
 struct CollisionWorld::LinkGeometry {
   std::vector<TriangleMesh> polyhedra_B;  // circumscribing polyhedra in the body frame
@@ -169,6 +212,15 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
   body_bound_.resize(figure.bodies().size());
   for (size_t b = 0; b < body_points.size(); ++b)
     if (!body_points[b].empty()) body_bound_[b] = bounding_sphere(body_points[b]);
+  // Free-ball slots: the bodies' bounds first, then each link's cover spheres.
+  static std::atomic<uint64_t> worlds{0};
+  serial_ = ++worlds;
+  ball_slots_ = figure.bodies().size();
+  sphere_slot_.resize(links.size());
+  for (size_t l = 0; l < links.size(); ++l) {
+    sphere_slot_[l] = ball_slots_;
+    ball_slots_ += links_[l].cover_B.spheres.size();
+  }
 
   link_obstacle_allowed_.assign(links.size(), std::vector<char>(environment_.obstacles.size(), 0));
   link_has_allowed_obstacle_.assign(links.size(), 0);
@@ -413,8 +465,11 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius)) return true;
-  return cover_clear(g.cover_B, [&](const Sphere& s) {
+  std::array<double, 4>* balls = free_balls(serial_, ball_slots_).balls.data() + sphere_slot_[link];
+  return cover_clear_indexed(g.cover_B, [&](const Sphere& s, size_t i) {
     const Vec3 c = transform_point(X_WB, s.center);
+    // Cover spheres have slots; their children (after a sphere failed) are looked up directly.
+    if (i != kChildSphere) return clear_of_env(c, s.radius, balls[i]) || env_->ball_free(c, s.radius);
     return env_->clear_of(c, s.radius) || env_->ball_free(c, s.radius);
   });
 }
@@ -493,7 +548,9 @@ bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuer
   thread_local std::vector<uint8_t> apart_last;
   if (apart_last.size() < links_.size()) apart_last.resize(links_.size(), 0);
   const Sphere& bb = body_bound_[bc.body];
-  if (env_->clear_of(transform_point(state.X_WB[bc.body], bb.center), bb.radius)) return false;
+  if (clear_of_env(transform_point(state.X_WB[bc.body], bb.center), bb.radius,
+                   free_balls(serial_, ball_slots_).balls[static_cast<size_t>(bc.body)]))
+    return false;
   for (int l : bc.links) {
     // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
     // A link the planes settled last time tries them first (its spheres failed then: a track's spheres

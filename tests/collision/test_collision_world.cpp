@@ -127,6 +127,36 @@ TEST(CollisionWorld, ABodyFixedToTheWorldIsSettledOnceButStillCollidesEveryTime)
   }
 }
 
+TEST(CollisionWorld, SmallStepsAgreeWithTheExactTestWhenOneThreadAlternatesWorlds) {
+  // The fast path remembers, per thread and world, balls known free around each sphere it looked up: a cube
+  // stepping 1 mm at a time sits inside them most steps. Three worlds with their boxes in different places
+  // alternate on this thread, and the third is built anew at every step (in the place the last one freed):
+  // a ball from one world must never answer for another.
+  const CubeFigure cube;
+  const CollisionWorld a(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1.0, 0, 0)));
+  const CollisionWorld b(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(0.4, 0, 0)));
+  int hits_a = 0, hits_b = 0, hits_c = 0;
+  for (int step = 0; step <= 1600; ++step) {
+    const double x = -0.0995 + 0.001 * step;  // half a step off the boxes' millimetres: never just touching
+    const FigureState s = cube.at(x, 0.05);
+    const double box_c = 0.1 + 0.001 * (step % 700);  // moves about, so that old balls would be wrong
+    const CollisionWorld c(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(box_c, 0, 0)));
+    const bool in_a = a.in_collision(s, a.full_query()), in_b = b.in_collision(s, b.full_query());
+    const bool in_c = c.in_collision(s, c.full_query());
+    EXPECT_EQ(in_c, c.in_collision_exact(s, c.full_query())) << "x = " << x << ", box at " << box_c;
+    // The cube and the boxes are 0.2 m wide and aligned: they touch when their centres are 0.2 m apart or less.
+    EXPECT_EQ(in_a, std::abs(x - 1.0) <= 0.2) << "x = " << x;
+    EXPECT_EQ(in_b, std::abs(x - 0.4) <= 0.2) << "x = " << x;
+    EXPECT_EQ(in_c, std::abs(x - box_c) <= 0.2) << "x = " << x << ", box at " << box_c;
+    hits_a += in_a;
+    hits_b += in_b;
+    hits_c += in_c;
+  }
+  EXPECT_GT(hits_a, 300);
+  EXPECT_GT(hits_b, 300);
+  EXPECT_GT(hits_c, 100);
+}
+
 TEST(CollisionWorld, CountsChecks) {
   const CubeFigure cube;
   const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));

@@ -26,7 +26,8 @@ void compare(const CollisionWorld& world, const Eigen::VectorXd& q, FigureState&
 }
 
 /// Random configurations, plus configurations on both sides of the free/colliding boundary found by
-/// bisection between a free and a colliding one (where a conservative test is most likely to be wrong).
+/// bisection between a free and a colliding one (where a conservative test is most likely to be wrong), plus
+/// a walk of small steps.
 Tally sweep(const CollisionWorld& world, int uniform, int boundary_pairs, uint64_t seed) {
   const Figure& f = world.figure();
   Rng rng(seed);
@@ -47,6 +48,16 @@ Tally sweep(const CollisionWorld& world, int uniform, int boundary_pairs, uint64
       (world.in_collision_exact(state, world.full_query()) ? hi : lo) = mid;
     }
     for (double s : {-1e-3, -1e-4, 0.0, 1e-4, 1e-3}) compare(world, lo + s * (hi - lo).normalized(), state, t);
+  }
+  // A random walk of small steps (at most 0.02 rad or m per joint) from a free configuration, as a grid's
+  // cells or a segment's pieces follow each other: the fast path's per-thread caches of free space engage.
+  if (!free_qs.empty()) {
+    Eigen::VectorXd q = free_qs.front();
+    for (int step = 0; step < uniform / 10; ++step) {
+      for (int d = 0; d < f.dof_count(); ++d)
+        q[d] = std::clamp(q[d] + rng.uniform(-0.02, 0.02), f.lower(d), f.upper(d));
+      compare(world, q, state, t);
+    }
   }
   return t;
 }
