@@ -47,6 +47,8 @@ bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, con
 
 /// Marks a child sphere in cover_clear_indexed's calls: it has no index of its own.
 constexpr size_t kChildSphere = ~size_t{0};
+/// A link pair without free-ball slots (one the figure does not check).
+constexpr size_t kNoSlot = ~size_t{0};
 
 /// True when `clear(sphere, i)` clears every sphere i of the cover, or else every child of each sphere it
 /// cannot clear (those called with i = kChildSphere).
@@ -89,17 +91,32 @@ bool bounds_near(const double* x, const double* y, const double* z, const double
   return (any[0] | any[1]) != 0;
 }
 
-/// Balls known to be free of a world's environment, one slot per sphere that the fast path looks up in the
-/// environment's field (each body's bound, each link's cover spheres), per thread: neighbouring
-/// configurations (a grid's cells, a segment's pieces) move a link little, and a sphere inside the ball its
-/// slot last recorded is free without a look-up. Keyed by the world's serial number (never reused, unlike
-/// an address). Only the tier that decides changes, never an answer.
+/// Balls known to be free, per thread and world (keyed by the world's serial number, never reused, unlike an
+/// address), one slot per sphere the fast path looks up in a field: each body's bound and each link's cover
+/// spheres in the environment's, and per link pair the smaller link's bound and cover spheres in the larger
+/// link's. Neighbouring configurations (a grid's cells, a segment's pieces) move a link little, and a sphere
+/// inside the ball its slot last recorded is free without a look-up. Only the tier that decides changes,
+/// never an answer.
 struct FreeBalls {
+  using Ball = std::array<double, 4>;  // centre x, y, z (the field's frame, m) and radius; radius < 0: none
+  static constexpr uint32_t kUnassigned = ~uint32_t{0};
   uint64_t world = 0;
-  std::vector<std::array<double, 4>> balls;  // centre x, y, z (world frame, m) and radius; radius < 0: none
+  std::vector<Ball> balls;             // the environment's slots
+  /// Link pairs' slots, given out on a pair's first use on this thread (few pairs get that far): per pair
+  /// its first slot in pair_balls, or kUnassigned.
+  std::vector<uint32_t> pair_first;
+  std::vector<Ball> pair_balls;
+  /// The slots of pair p, `count` of them.
+  Ball* pair(size_t p, size_t count) {
+    if (pair_first[p] == kUnassigned) {
+      pair_first[p] = static_cast<uint32_t>(pair_balls.size());
+      pair_balls.resize(pair_balls.size() + count, Ball{0.0, 0.0, 0.0, -1.0});
+    }
+    return pair_balls.data() + pair_first[p];
+  }
 };
 
-FreeBalls& free_balls(uint64_t world, size_t slots) {
+FreeBalls& free_balls(uint64_t world, size_t slots, size_t pairs) {
   constexpr size_t kWorlds = 4;  // the worlds a thread alternates between (a planner's and a linkage's, ...)
   thread_local std::array<FreeBalls, kWorlds> caches;
   thread_local size_t next = 0;
@@ -108,6 +125,8 @@ FreeBalls& free_balls(uint64_t world, size_t slots) {
   FreeBalls& c = caches[next++ % kWorlds];
   c.world = world;
   c.balls.assign(slots, {0.0, 0.0, 0.0, -1.0});
+  c.pair_first.assign(pairs, FreeBalls::kUnassigned);
+  c.pair_balls.clear();
   return c;
 }
 
@@ -119,17 +138,17 @@ FreeBalls& free_balls(uint64_t world, size_t slots) {
   return dx * dx + dy * dy + dz * dz < room * room * (1 - 1e-12);
 }
 
-}  // namespace
-
-/// The sphere (c, r) is clear of the environment by its slot's ball or, failing that, by the field (whose
-/// lower bound then becomes the slot's ball).
-bool CollisionWorld::clear_of_env(const Vec3& c, double r, std::array<double, 4>& ball) const {
+/// The sphere (c, r) is clear of the shapes of `field` (c in the field's frame) by its slot's ball or,
+/// failing that, by the field (whose lower bound then becomes the slot's ball).
+bool clear_by_ball_or_field(const EnvironmentGeometry& field, const Vec3& c, double r, std::array<double, 4>& ball) {
   if (inside_ball(ball, c, r)) return true;
-  const double free_m = env_->distance_lower_bound(c) - 1e-9;
+  const double free_m = field.distance_lower_bound(c) - 1e-9;
   if (!(free_m > r)) return false;
   ball = {c.x(), c.y(), c.z(), free_m};
   return true;
 }
+
+}  // namespace
 
 struct CollisionWorld::LinkGeometry {
   std::vector<TriangleMesh> polyhedra_B;  // circumscribing polyhedra in the body frame
@@ -221,6 +240,13 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     sphere_slot_[l] = ball_slots_;
     ball_slots_ += links_[l].cover_B.spheres.size();
   }
+  // The link pairs with geometry that the figure checks, numbered (their slots are given out per thread).
+  pair_index_.assign(links.size() * links.size(), kNoSlot);
+  for (size_t a = 0; a < links.size(); ++a)
+    for (size_t b = a + 1; b < links.size(); ++b) {
+      const bool checked = figure.self_collision_enabled(static_cast<int>(a), static_cast<int>(b));
+      if (!links_[a].empty() && !links_[b].empty() && checked) pair_index_[a * links.size() + b] = pair_count_++;
+    }
 
   link_obstacle_allowed_.assign(links.size(), std::vector<char>(environment_.obstacles.size(), 0));
   link_has_allowed_obstacle_.assign(links.size(), 0);
@@ -465,12 +491,13 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius)) return true;
-  std::array<double, 4>* balls = free_balls(serial_, ball_slots_).balls.data() + sphere_slot_[link];
+  std::array<double, 4>* balls = free_balls(serial_, ball_slots_, pair_count_).balls.data() + sphere_slot_[link];
   return cover_clear_indexed(g.cover_B, [&](const Sphere& s, size_t i) {
     const Vec3 c = transform_point(X_WB, s.center);
     // Cover spheres have slots; their children (after a sphere failed) are looked up directly.
-    if (i != kChildSphere) return clear_of_env(c, s.radius, balls[i]) || env_->ball_free(c, s.radius);
-    return env_->clear_of(c, s.radius) || env_->ball_free(c, s.radius);
+    const bool clear =
+        i != kChildSphere ? clear_by_ball_or_field(*env_, c, s.radius, balls[i]) : env_->clear_of(c, s.radius);
+    return clear || env_->ball_free(c, s.radius);
   });
 }
 
@@ -488,12 +515,19 @@ bool CollisionWorld::link_pair_covers_clear(const FigureState& state, int a, int
   const LinkGeometry& small_g = a_small ? ga : gb;
   const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
   const EnvironmentGeometry& field = link_field(large);
-  // The whole link's bound first: one look-up, where the body's field (which holds the large link's body
-  // partners too) could not clear it.
-  if (field.clear_of(transform_point(X_LS, small_g.bound_B.center), small_g.bound_B.radius)) return true;
-  return cover_clear(small_g.cover_B, [&](const Sphere& s) {
+  // The pair's free-ball slots (in the large link's frame): the small link's bound, then its cover spheres.
+  const size_t pair = pair_index_[std::min(a, b) * links_.size() + std::max(a, b)];
+  FreeBalls::Ball* balls = pair == kNoSlot ? nullptr
+                                           : free_balls(serial_, ball_slots_, pair_count_)
+                                                 .pair(pair, 1 + small_g.cover_B.spheres.size());
+  auto clear = [&](const Vec3& c, double r, size_t ball) {
+    return ball == kNoSlot || !balls ? field.clear_of(c, r) : clear_by_ball_or_field(field, c, r, balls[ball]);
+  };
+  // The whole link's bound first: one look-up.
+  if (clear(transform_point(X_LS, small_g.bound_B.center), small_g.bound_B.radius, 0)) return true;
+  return cover_clear_indexed(small_g.cover_B, [&](const Sphere& s, size_t i) {
     const Vec3 c = transform_point(X_LS, s.center);
-    return field.clear_of(c, s.radius) || field.ball_free(c, s.radius);
+    return clear(c, s.radius, i == kChildSphere ? kNoSlot : 1 + i) || field.ball_free(c, s.radius);
   });
 }
 
@@ -548,8 +582,8 @@ bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuer
   thread_local std::vector<uint8_t> apart_last;
   if (apart_last.size() < links_.size()) apart_last.resize(links_.size(), 0);
   const Sphere& bb = body_bound_[bc.body];
-  if (clear_of_env(transform_point(state.X_WB[bc.body], bb.center), bb.radius,
-                   free_balls(serial_, ball_slots_).balls[static_cast<size_t>(bc.body)]))
+  if (clear_by_ball_or_field(*env_, transform_point(state.X_WB[bc.body], bb.center), bb.radius,
+                             free_balls(serial_, ball_slots_, pair_count_).balls[static_cast<size_t>(bc.body)]))
     return false;
   for (int l : bc.links) {
     // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.

@@ -11,7 +11,6 @@
 ///    those could not decide. It never says free where the exact test says collision, and the fallback
 ///    makes it agree with the exact test everywhere (but for overlaps thinner than 1 nm).
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -222,9 +221,6 @@ class CollisionWorld {
   /// The two links' bounding spheres are apart.
   bool bounds_apart(const FigureState& state, int a, int b) const;
   bool link_env_conservative(const FigureState& state, int link) const;
-  /// The sphere (c, r), world frame, is clear of the environment: inside `ball` (a ball known free, from this
-  /// thread's cache) or by the field's lower bound, which then replaces `ball`.
-  bool clear_of_env(const Vec3& c, double r, std::array<double, 4>& ball) const;
   /// Every obstacle piece within reach of the link is convex and has a face plane that the link's hull
   /// vertices stay outside of while they move by the margins.
   bool link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const;
@@ -259,8 +255,10 @@ class CollisionWorld {
   std::vector<char> link_has_allowed_obstacle_;
   CollisionQuery full_;
   uint64_t serial_ = 0;               // this world's number among those built in the process (free-ball caches)
-  size_t ball_slots_ = 0;             // free-ball slots: one per body bound, then per link cover sphere
+  size_t ball_slots_ = 0;             // environment free-ball slots: per body bound, then per link cover sphere
   std::vector<size_t> sphere_slot_;   // per link: the slot of its first cover sphere
+  std::vector<size_t> pair_index_;    // per link pair a < b (a * links + b) that the figure checks: its number
+  size_t pair_count_ = 0;
   mutable std::atomic<uint64_t> checks_{0};
   void count_check() const;  ///< one more in checks() and in thread_checks()
   mutable std::atomic<uint64_t> fallbacks_{0};

@@ -157,6 +157,39 @@ TEST(CollisionWorld, SmallStepsAgreeWithTheExactTestWhenOneThreadAlternatesWorld
   EXPECT_GT(hits_c, 100);
 }
 
+TEST(CollisionWorld, AnArmFoldingOntoItselfInSmallStepsAgreesWithTheExactTest) {
+  // Three bars in a horizontal plane, each turning about z at the end of the one before: with both joints at
+  // theta the last bar comes back across the first (not adjacent to it, so the pair is checked) once theta
+  // passes about 110 degrees. Swept a milliradian at a time, there and back: the pair's remembered free balls
+  // (in the larger link's frame) engage, and must never hide the contact.
+  TempDir dir;
+  FigureSource s;
+  s.urdf_path = dir.file("fold.urdf", R"(<robot name="fold">
+    <link name="first"><collision><origin xyz="0.15 0 0"/><geometry><box size="0.3 0.05 0.05"/></geometry></collision></link>
+    <link name="second"><collision><origin xyz="0.075 0 0"/><geometry><box size="0.15 0.05 0.05"/></geometry></collision></link>
+    <link name="third"><collision><origin xyz="0.15 0 0"/><geometry><box size="0.3 0.05 0.05"/></geometry></collision></link>
+    <joint name="j1" type="revolute"><parent link="first"/><child link="second"/><origin xyz="0.3 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+    <joint name="j2" type="revolute"><parent link="second"/><child link="third"/><origin xyz="0.15 0 0"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  </robot>)");
+  const Figure f = load_figure(s);
+  const CollisionWorld world(f, Environment{});
+  ASSERT_EQ(world.full_query().self_pairs().size(), 1u);
+  FigureState st;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
+  int colliding = 0, free = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int step = 0; step <= 1600; ++step) {
+      const double theta = 1.0 + 0.001 * (pass == 0 ? step : 1600 - step);  // 57 to 149 degrees
+      q << theta, theta + 0.05 * std::sin(0.02 * step);
+      forward_kinematics(f, q, st);
+      const bool exact = world.in_collision_exact(st, world.full_query());
+      ASSERT_EQ(world.in_collision(st, world.full_query()), exact) << "q = " << q.transpose();
+      (exact ? colliding : free) += 1;
+    }
+  EXPECT_GT(colliding, 200);
+  EXPECT_GT(free, 200);
+}
+
 TEST(CollisionWorld, CountsChecks) {
   const CubeFigure cube;
   const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
