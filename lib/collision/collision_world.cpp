@@ -28,19 +28,28 @@ double box_distance(const Aabb& b, const Vec3& p) { return (b.lo - p).cwiseMax(p
 thread_local uint64_t t_thread_checks = 0;
 
 /// True when a face plane of a box piece has every point (body frame, placed in the world by X_WB) beyond it by
-/// more than margin_m: then the points' hull and the box are apart. Three axes, O(points) each.
+/// more than margin_m: then the points' hull and the box are apart. Three axes, O(points) each: the axis along
+/// which the body's origin lies farthest outside the box first (a track above the floor: the vertical one),
+/// and an axis given up as soon as points lie on both sides of its slab's faces.
 bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, const ObstaclePiece& box, double margin_m) {
-  for (int k = 0; k < 3; ++k) {
+  const Vec3 origin_offset = X_WB.translation() - box.box_centre;
+  std::array<int, 3> order = {0, 1, 2};
+  std::array<double, 3> outside;
+  for (int k = 0; k < 3; ++k) outside[k] = std::abs(box.box_axes.col(k).dot(origin_offset)) - box.box_half[k];
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return outside[a] > outside[b]; });
+  for (int k : order) {
     const Vec3 axis_W = box.box_axes.col(k);
     const Vec3 axis_B = X_WB.linear().transpose() * axis_W;
-    const double offset = axis_W.dot(X_WB.translation() - box.box_centre);
+    const double offset = axis_W.dot(origin_offset);
+    const double above = box.box_half[k] + margin_m, below = -box.box_half[k] - margin_m;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const Vec3& p : points_B) {
       const double along = axis_B.dot(p) + offset;
       lo = std::min(lo, along);
       hi = std::max(hi, along);
+      if (lo <= above && hi >= below) break;  // neither face of this axis can separate
     }
-    if (lo > box.box_half[k] + margin_m || hi < -box.box_half[k] - margin_m) return true;
+    if (lo > above || hi < below) return true;
   }
   return false;
 }
