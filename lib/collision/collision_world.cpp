@@ -79,7 +79,7 @@ bool cover_clear(const SphereCover& cover, Clear clear) {
   return cover_clear_indexed(cover, [&](const Sphere& s, size_t) { return clear(s); });
 }
 
-constexpr uint32_t kLanes = 2;  // core/simd.h
+constexpr uint32_t kLanes = 2;  // the lanes of a Double2 (core/simd.h)
 /// From this many partner tests in a body pair on, a look-up of the moving body's bound in the other body's
 /// distance field goes first (it costs about as much as that many tests, and mostly settles them all).
 constexpr uint32_t kFieldLookupPartners = 16;
@@ -140,7 +140,7 @@ FreeBalls& free_balls(uint64_t world, size_t slots, size_t pairs) {
 }
 
 /// Whether the sphere (c, r) lies inside the slot's ball, with a relative 1e-12 to spare for rounding.
-[[gnu::always_inline]] inline bool inside_ball(const std::array<double, 4>& ball, const Vec3& c, double r) {
+[[gnu::always_inline]] inline bool inside_ball(const FreeBalls::Ball& ball, const Vec3& c, double r) {
   const double room = ball[3] - r;
   if (!(room > 0)) return false;
   const double dx = c.x() - ball[0], dy = c.y() - ball[1], dz = c.z() - ball[2];
@@ -149,7 +149,7 @@ FreeBalls& free_balls(uint64_t world, size_t slots, size_t pairs) {
 
 /// The sphere (c, r) is clear of the shapes of `field` (c in the field's frame) by its slot's ball or,
 /// failing that, by the field (whose lower bound then becomes the slot's ball).
-bool clear_by_ball_or_field(const EnvironmentGeometry& field, const Vec3& c, double r, std::array<double, 4>& ball) {
+bool clear_by_ball_or_field(const EnvironmentGeometry& field, const Vec3& c, double r, FreeBalls::Ball& ball) {
   if (inside_ball(ball, c, r)) return true;
   const double free_m = field.distance_lower_bound(c) - 1e-9;
   if (!(free_m > r)) return false;
@@ -421,6 +421,8 @@ void CollisionWorld::prepare() const {
   env_->field_resolution();
   for (size_t l = 0; l < links_.size(); ++l)
     if (!links_[l].empty()) link_field(static_cast<int>(l)).field_resolution();
+  for (const auto& bp : full_.body_pairs_)
+    if (bp.partners >= kFieldLookupPartners) body_field(bp.other).field_resolution();
 }
 
 const std::vector<Sphere>& CollisionWorld::link_spheres(int link) const { return links_[link].cover_B.spheres; }
@@ -500,7 +502,7 @@ bool CollisionWorld::link_env_conservative(const FigureState& state, int link) c
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius)) return true;
-  std::array<double, 4>* balls = free_balls(serial_, ball_slots_, pair_count_).balls.data() + sphere_slot_[link];
+  FreeBalls::Ball* balls = free_balls(serial_, ball_slots_, pair_count_).balls.data() + sphere_slot_[link];
   return cover_clear_indexed(g.cover_B, [&](const Sphere& s, size_t i) {
     const Vec3 c = transform_point(X_WB, s.center);
     // Cover spheres have slots; their children (after a sphere failed) are looked up directly.

@@ -199,7 +199,8 @@ class CollisionWorld {
   uint64_t exact_fallbacks() const { return fallbacks_.load(std::memory_order_relaxed); }
 
   /// Sets up now what the fast path otherwise sets up on first use (the distance fields of the environment,
-  /// of every link and of every body; their bricks are still computed where first queried). Optional.
+  /// of every link and of the bodies the full query's self-collision walk looks up; their bricks are still
+  /// computed where first queried). Optional.
   void prepare() const;
 
   /// The sphere cover of a link in its body's frame (for tests and pictures).
