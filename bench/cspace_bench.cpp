@@ -24,24 +24,6 @@ const std::string kData = ANTHROPLAN_DATA_DIR;
 const std::string kMbm = ANTHROPLAN_MBM_DIR "/problems/bookshelf_tall_both_arms_easy_baxter/";
 constexpr int kCells = 64;
 
-/// A torus about the z axis through `centre`: major radius R, tube radius r, `around` x `tube` quads.
-TriangleMesh torus(const Vec3& centre, double R, double r, int around, int tube) {
-  TriangleMesh m;
-  for (int i = 0; i < around; ++i)
-    for (int j = 0; j < tube; ++j) {
-      const double u = 2 * M_PI * i / around, v = 2 * M_PI * j / tube;
-      m.vertices.push_back(centre + Vec3((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u),
-                                         r * std::sin(v)));
-    }
-  auto at = [&](int i, int j) { return (i % around) * tube + (j % tube); };
-  for (int i = 0; i < around; ++i)
-    for (int j = 0; j < tube; ++j) {
-      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-    }
-  return m;
-}
-
 struct Group {
   Problem problem;
   std::unique_ptr<CollisionWorld> world;
@@ -61,8 +43,9 @@ Group& group() {
     s.problem = assemble_problem(fs, kMbm + "scene0001.yaml", kMbm + "request0001.yaml");
     // The torus lies flat at shoulder height in front of the right shoulder, its tube crossing the arm's reach.
     const Figure& f = *s.problem.figure;
-    const auto ring = std::make_shared<const TriangleMesh>(torus(Vec3(0.55, -0.45, 0.25), 0.35, 0.06, 250, 200));
-    s.problem.scene.environment.obstacles.push_back({"torus", {{Shape::from_mesh(ring, "torus"), Pose::Identity()}}});
+    const auto ring = std::make_shared<const TriangleMesh>(torus_mesh(0.35, 0.06, 250, 200));
+    s.problem.scene.environment.obstacles.push_back(
+        {"torus", {{Shape::from_mesh(ring, "torus"), pose_from_xyz_rpy(Vec3(0.55, -0.45, 0.25), Vec3::Zero())}}});
     s.world = std::make_unique<CollisionWorld>(f, s.problem.scene.environment, s.problem.scene.allowed);
     s.bound = std::make_unique<MotionBound>(*s.world);
     for (const auto& piece : s.world->environment_geometry().pieces()) s.triangles += piece.mesh_W.triangles.size();
@@ -115,6 +98,7 @@ void classify(benchmark::State& st, bool blocks, int threads) {
   };
   int64_t cells = 0, tested = 0, block_tests = 0;
   double free_fraction = 0;
+  const uint64_t fallbacks_before = g.world->exact_fallbacks();
   for (auto _ : st) {
     CspaceGrid grid(g.axes);
     cells += grid.classify_all(forbidden, threads, blocks ? block_free : BlockTest{});
@@ -127,6 +111,9 @@ void classify(benchmark::State& st, bool blocks, int threads) {
   st.counters["cells_tested"] = static_cast<double>(tested) / static_cast<double>(cells);
   st.counters["block_tests"] = static_cast<double>(block_tests) / static_cast<double>(st.iterations());
   st.counters["triangles"] = static_cast<double>(g.triangles);
+  // Cells the conservative tiers could not decide, answered by the exact (CGAL) test.
+  st.counters["exact_fallbacks"] =
+      static_cast<double>(g.world->exact_fallbacks() - fallbacks_before) / static_cast<double>(cells);
 }
 
 void register_all() {

@@ -167,6 +167,17 @@ struct CollisionWorld::LinkGeometry {
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
   std::vector<Vec3> hull_B;               // points whose hull is that of every polyhedron (its vertices, maybe more)
   bool convex = false;                    // one closed convex polyhedron: the hull is the link
+  /// For a convex link, its face planes in the body frame: unit outward normal n and offset d, the solid
+  /// being the points p with n.p <= d for every plane.
+  struct Plane { Vec3 n; double d; };
+  std::vector<Plane> faces_B;
+  /// A convex link holds p (body frame) with room to spare: p lies more than kInsideMargin_m inside every face.
+  bool holds(const Vec3& p_B) const {
+    for (const Plane& f : faces_B)
+      if (!(f.n.dot(p_B) <= f.d - kInsideMargin_m)) return false;  // NaN: not held
+    return !faces_B.empty();
+  }
+  static constexpr double kInsideMargin_m = 1e-9;
   bool empty() const { return polyhedra_B.empty(); }
   std::vector<TriangleMesh> posed(const Pose& X_WB) const {
     std::vector<TriangleMesh> out;
@@ -214,6 +225,23 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
     // Only the hull's vertices are used (support points): any points that hold them and lie in the hull serve.
     if (g.convex) {
       g.hull_B = g.polyhedra_B[0].vertices;
+      const TriangleMesh& m = g.polyhedra_B[0];
+      Vec3 centroid = Vec3::Zero();
+      for (const Vec3& v : m.vertices) centroid += v;
+      centroid /= static_cast<double>(m.vertices.size());
+      for (const auto& t : m.triangles) {
+        const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+        Vec3 n = (b - a).cross(c - a);
+        const double len = n.norm();
+        if (!(len > 1e-12)) continue;  // a sliver: its neighbours' planes bound the solid
+        n /= len;
+        double d = n.dot(a);
+        if (n.dot(centroid) > d) {  // oriented outwards, whatever the winding
+          n = -n;
+          d = -d;
+        }
+        g.faces_B.push_back({n, d});
+      }
     } else {
       g.hull_B = convex_hull(points).vertices;
       if (g.hull_B.empty()) g.hull_B = points;  // all in one plane
@@ -578,6 +606,26 @@ bool CollisionWorld::link_env_certain(const FigureState& state, int link) const 
   return false;
 }
 
+bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int link) const {
+  const LinkGeometry& g = links_[link];
+  if (!g.convex || link_has_allowed_obstacle_[link]) return false;  // the queries see every obstacle
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  auto holds_nearest = [&](const Sphere& s) {
+    const Vec3 c_W = transform_point(X_WB, s.center);
+    Vec3 q_W = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // set only when a surface is in reach
+    const double d = env_->signed_distance(c_W, s.radius, &q_W);
+    if (!(d < s.radius)) return false;  // no obstacle surface within the sphere, and its centre outside them
+    if (d < 0 && g.holds(s.center)) return true;
+    return g.holds(inverse_transform_point(X_WB, q_W));
+  };
+  for (const Sphere& s : g.cover_B.spheres)
+    if (holds_nearest(s)) return true;
+  for (const auto& children : g.cover_B.children)
+    for (const Sphere& s : children)
+      if (holds_nearest(s)) return true;
+  return false;
+}
+
 bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) const {
   const Pose X_BA = relative_pose(state.X_WB[figure_.links()[b].body], state.X_WB[figure_.links()[a].body]);
   const EnvironmentGeometry& field = link_field(b);
@@ -597,7 +645,8 @@ bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuer
                              free_balls(serial_, ball_slots_, pair_count_).balls[static_cast<size_t>(bc.body)]))
     return false;
   for (int l : bc.links) {
-    // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; exact.
+    // Tiers: sphere covers; a point certainly inside (a collision, cheap to find); a separating plane; an
+    // obstacle's surface point inside the link (a collision; exact point queries); exact.
     // A link the planes settled last time tries them first (its spheres failed then: a track's spheres
     // reach into the floor it runs 1 cm above).
     HullRelation hull = HullRelation::unknown;
@@ -614,7 +663,7 @@ bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuer
       apart_last[l] = 1;
       continue;
     }
-    if (!fallback || hull == HullRelation::overlap) return true;
+    if (!fallback || hull == HullRelation::overlap || link_holds_obstacle_point(state, l)) return true;
     fallbacks_.fetch_add(1, std::memory_order_relaxed);
     if (link_env_exact(state, l, nullptr)) return true;
   }

@@ -7,8 +7,8 @@
 ///  - fast: conservative sphere covers against an Embree-built distance field of the environment (and, for
 ///    link pairs, against a distance field of the other link in its own frame), then exact Embree point
 ///    distances; then points certainly inside (a collision), a plane separating the convex hulls (free),
-///    or, for convex shapes, a proven overlap of the hulls (a collision); and the exact CGAL test only where
-///    those could not decide. It never says free where the exact test says collision, and the fallback
+///    or, for convex shapes, a proven overlap of the hulls or an obstacle's surface point inside the link (a
+///    collision); and the exact CGAL test only where those could not decide. It never says free where the exact test says collision, and the fallback
 ///    makes it agree with the exact test everywhere (but for overlaps thinner than 1 nm). Each thread remembers,
 ///    per world, the balls its field look-ups proved free, so that the next check of a sphere that has moved
 ///    little needs none (collision_world.cpp, FreeBalls).
@@ -242,6 +242,11 @@ class CollisionWorld {
   bool body_env_hits(const FigureState& state, const CollisionQuery::BodyCheck& bc, bool fallback) const;
   /// True when a point of the link is certainly inside an obstacle (so the exact test would say collision).
   bool link_env_certain(const FigureState& state, int link) const;
+  /// True when the link is convex and holds a point of an obstacle's surface (so the exact test would say
+  /// collision): the surface point nearest to a cover sphere's centre, searched within the sphere, or the
+  /// centre itself when it lies inside an obstacle. Finds the contacts of a link with a curved obstacle that
+  /// holds none of the link's own points; O(spheres) exact point queries.
+  bool link_holds_obstacle_point(const FigureState& state, int link) const;
   /// True when a point of link a is certainly inside link b.
   bool link_pair_certain(const FigureState& state, int a, int b) const;
 

@@ -206,6 +206,22 @@ TriangleMesh circumscribing_polyhedron(const Shape& shape) {
   return {};
 }
 
+TriangleMesh torus_mesh(double R, double r, int around, int tube) {
+  TriangleMesh m;
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < tube; ++j) {
+      const double u = 2 * M_PI * i / around, v = 2 * M_PI * j / tube;
+      m.vertices.emplace_back((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  auto at = [&](int i, int j) { return (i % around) * tube + (j % tube); };
+  for (int i = 0; i < around; ++i)
+    for (int j = 0; j < tube; ++j) {
+      m.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      m.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  return m;
+}
+
 TriangleMesh surface_mesh(const std::vector<PlacedShape>& shapes) {
   TriangleMesh out;
   for (const PlacedShape& s : shapes) {

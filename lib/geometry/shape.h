@@ -70,6 +70,11 @@ TriangleMesh circumscribing_polyhedron(const Shape& shape);
 /// exported scenes show of a link or an obstacle.
 TriangleMesh surface_mesh(const std::vector<PlacedShape>& shapes);
 
+/// A closed torus about the z axis through the origin (major radius R, tube radius r, metres) as
+/// `around` x `tube` quads, each two triangles, wound outwards: a curved, non-convex obstacle for tests and
+/// benchmarks. @pre R > r > 0, around >= 3, tube >= 3.
+TriangleMesh torus_mesh(double R, double r, int around, int tube);
+
 /// The point of triangle (a, b, c) closest to p (Ericson, Real-Time Collision Detection, 5.1.5). O(1).
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

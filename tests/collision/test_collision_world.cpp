@@ -190,6 +190,42 @@ TEST(CollisionWorld, AnArmFoldingOntoItselfInSmallStepsAgreesWithTheExactTest) {
   EXPECT_GT(free, 200);
 }
 
+TEST(CollisionWorld, ACubeAcrossTheTubeOfATorusCollidesWithoutTheExactFallback) {
+  // A torus mesh (major radius 0.5 m, tube 0.05 m, about z) and the 0.2 m cube sliding along x through its
+  // tube at y = 0: the tube pokes into the cube's face and then runs through it, but no corner of the cube
+  // ever lies inside the tube (they are 0.1 m above and below its axis). The fast path must find the collision
+  // itself (a point of the torus's surface inside the cube), agree with the exact test at every step, and
+  // leave the exact fallback to the few steps where no such point is found: the first centimetre of contact,
+  // where only the cube's edges graze the tube (without the tier, 231 of the 311 colliding steps fell back).
+  const CubeFigure cube;
+  Environment env;
+  const auto ring = std::make_shared<const TriangleMesh>(torus_mesh(0.5, 0.05, 120, 48));
+  env.obstacles.push_back({"ring", {PlacedShape{Shape::from_mesh(ring, "ring"), Pose::Identity()}}});
+  const CollisionWorld world(*cube.figure, env);
+  int colliding = 0, free = 0, colliding_by_fallback = 0;
+  for (int step = 0; step <= 600; ++step) {
+    const double x = 0.2005 + 0.001 * step;  // half a step off the millimetres: never just touching
+    const FigureState s = cube.at(x, 0);
+    const uint64_t fallbacks = world.exact_fallbacks();
+    const bool fast = world.in_collision(s, world.full_query());
+    ASSERT_EQ(fast, world.in_collision_exact(s, world.full_query())) << "x = " << x;
+    if (fast) {
+      ++colliding;
+      if (world.exact_fallbacks() != fallbacks) {
+        ++colliding_by_fallback;
+        EXPECT_LT(x, 0.35) << "only the first centimetre of contact may need the exact test";
+      }
+    } else {
+      ++free;
+    }
+  }
+  EXPECT_LE(colliding_by_fallback, 12);
+  // The cube meets the tube from x = 0.34 (its face reaches the tube's inner side at the cube's edges, y = +-0.1,
+  // where the tube has curved 1 cm towards it) to x = 0.65 (its back face leaves the tube's outer side, 0.55).
+  EXPECT_NEAR(colliding, 311, 3);
+  EXPECT_NEAR(free, 290, 3);
+}
+
 TEST(CollisionWorld, CountsChecks) {
   const CubeFigure cube;
   const CollisionWorld world(*cube.figure, one(Shape::box(Vec3(0.2, 0.2, 0.2)), Vec3(1, 0, 0)));
