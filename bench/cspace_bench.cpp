@@ -84,8 +84,9 @@ void classify(benchmark::State& st, bool blocks, int threads) {
     forward_kinematics(f, q, state);
     return g.world->in_collision(state, g.query);
   };
-  // As the planner's block test: free when every link keeps more clearance than the box's joint ranges move it.
-  const BlockTest block_free = [&](const std::vector<double>& c, const std::vector<double>& half) {
+  // As the planner's block test: free when every link keeps more clearance than the box's joint ranges move it,
+  // forbidden when a link lies deeper in an obstacle or another link than they move it.
+  const BlockTest block_test = [&](const std::vector<double>& c, const std::vector<double>& half) {
     thread_local Eigen::VectorXd q, dev;
     thread_local LinkMargins margins;
     thread_local FigureState state;
@@ -94,14 +95,15 @@ void classify(benchmark::State& st, bool blocks, int threads) {
     for (size_t i = 0; i < g.dofs.size(); ++i) dev[g.dofs[i]] = half[i];
     g.bound->link_margins(dev, margins);
     forward_kinematics(f, q, state);
-    return g.world->clear_by(state, g.query, margins, false);
+    if (g.world->clear_by(state, g.query, margins, false)) return BlockVerdict::free;
+    return g.world->collides_throughout(state, g.query, margins) ? BlockVerdict::forbidden : BlockVerdict::unknown;
   };
   int64_t cells = 0, tested = 0, block_tests = 0;
   double free_fraction = 0;
   const uint64_t fallbacks_before = g.world->exact_fallbacks();
   for (auto _ : st) {
     CspaceGrid grid(g.axes);
-    cells += grid.classify_all(forbidden, threads, blocks ? block_free : BlockTest{});
+    cells += grid.classify_all(forbidden, threads, blocks ? block_test : BlockTest{});
     tested += grid.cell_tests();
     block_tests += grid.block_tests();
     free_fraction = grid.free_fraction();

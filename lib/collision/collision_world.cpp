@@ -165,6 +165,7 @@ struct CollisionWorld::LinkGeometry {
   SphereCover cover_B;                    // of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
+  std::vector<Vec3> deep_probes_B;        // probes_B and the cover spheres' centres a convex link holds
   std::vector<Vec3> hull_B;               // points whose hull is that of every polyhedron (its vertices, maybe more)
   bool convex = false;                    // one closed convex polyhedron: the hull is the link
   /// For a convex link, its face planes in the body frame: unit outward normal n and offset d, the solid
@@ -255,6 +256,10 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
         g.probes_B.push_back(c / static_cast<double>(m.vertices.size()));
       }
     }
+    g.deep_probes_B = g.probes_B;
+    if (g.convex)
+      for (const Sphere& sphere : g.cover_B.spheres)
+        if (g.holds(sphere.center)) g.deep_probes_B.push_back(sphere.center);
     auto& bp = body_points[links[l].body];
     bp.insert(bp.end(), points.begin(), points.end());
   }
@@ -285,6 +290,8 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
       if (!links_[a].empty() && !links_[b].empty() && checked) pair_index_[a * links.size() + b] = pair_count_++;
     }
 
+  for (size_t k = 0; k < env_->pieces().size(); ++k)
+    if (!env_->pieces()[k].convex) nonconvex_pieces_.push_back(static_cast<int>(k));
   link_obstacle_allowed_.assign(links.size(), std::vector<char>(environment_.obstacles.size(), 0));
   link_has_allowed_obstacle_.assign(links.size(), 0);
   for (size_t l = 0; l < links.size(); ++l)
@@ -948,7 +955,13 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
   thread_local std::vector<Vec3> hull_W;
-  env_->nearby_pieces(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + any_m, hits);
+  const Vec3 centre_W = transform_point(X_WB, g.bound_B.center);
+  const double reach = g.bound_B.radius + any_m;
+  // A non-convex piece in reach has no face planes: settled before collecting the pieces near the link (a
+  // large mesh's triangles in reach are many).
+  for (int k : nonconvex_pieces_)
+    if (box_distance(env_->pieces()[k].bounds, centre_W) <= reach) return false;
+  env_->nearby_pieces(centre_W, reach, hits);
   hull_W.clear();
   for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
   for (const auto& h : hits) {
@@ -970,6 +983,38 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
     if (!separated) return false;
   }
   return true;
+}
+
+bool CollisionWorld::collides_throughout(const FigureState& state, const CollisionQuery& query,
+                                         const LinkMargins& margins) const {
+  count_check();
+  // The probes lie within the link's bound: where the field's lower bound at its centre, less its radius, is
+  // not below -m, no probe lies deeper than m (one look-up instead of one per probe).
+  for (const CollisionQuery::BodyCheck& bc : query.env_bodies_) {
+    const Pose& X_WB = state.X_WB[bc.body];
+    for (int l : bc.links) {
+      const LinkGeometry& g = links_[l];
+      if (link_has_allowed_obstacle_[l]) continue;  // the field holds every obstacle
+      const double m = margins.any_m[l];
+      if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
+      for (const Vec3& p : g.deep_probes_B)
+        if (env_->distance_upper_bound(transform_point(X_WB, p)) + m < 0) return true;
+    }
+  }
+  for (auto [a, b] : query.self_pairs_) {
+    if (links_[a].empty() || links_[b].empty() || bounds_apart(state, a, b)) continue;
+    const double m = margins.pair_m(a, b);
+    for (int k = 0; k < 2; ++k) {  // a's points in b, then b's in a
+      const int inner = k == 0 ? a : b, outer = k == 0 ? b : a;
+      const LinkGeometry& g = links_[inner];
+      const Pose X_OI = relative_pose(state.X_WB[figure_.links()[outer].body], state.X_WB[figure_.links()[inner].body]);
+      const EnvironmentGeometry& field = link_field(outer);
+      if (field.distance_lower_bound(transform_point(X_OI, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
+      for (const Vec3& p : g.deep_probes_B)
+        if (field.distance_upper_bound(transform_point(X_OI, p)) + m < 0) return true;
+    }
+  }
+  return false;
 }
 
 bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins,

@@ -181,6 +181,15 @@ class CollisionWorld {
   bool clear_by(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins,
                 bool refine = true) const;
 
+  /// True when the query certainly collides while each link's points move by at most their margins (and
+  /// each self pair's relative to each other by pair_m): some point of an environment link's solid lies
+  /// deeper inside an obstacle than its margin, by the distance field's upper bound (the signed distance is
+  /// 1-Lipschitz), or a point of a pair's link deeper inside the other link than the pair's margin. So the
+  /// exact test says collision wherever the links are within their margins. Conservative: false means "could
+  /// not prove it". Points tried: the link's probes (vertices and centroids) and the centres of the cover
+  /// spheres a convex link holds. O(links x points), no exact queries.
+  bool collides_throughout(const FigureState& state, const CollisionQuery& query, const LinkMargins& margins) const;
+
   /// Whether a link has collision geometry, and the sphere (body frame) that holds its polyhedra.
   bool has_geometry(int link) const;
   const Sphere& link_bound(int link) const;
@@ -259,6 +268,7 @@ class CollisionWorld {
   std::unique_ptr<LinkField[]> body_fields_; // per body
   std::vector<int> body_single_link_;         // per body: its one link with geometry (its field serves), or -1
   std::vector<Sphere> body_bound_;           // per body, in the body frame, over its links' covers
+  std::vector<int> nonconvex_pieces_;        // the environment pieces that are not convex, ascending
   std::vector<std::vector<char>> link_obstacle_allowed_;  // per link, per obstacle
   std::vector<char> link_has_allowed_obstacle_;
   CollisionQuery full_;

@@ -83,7 +83,7 @@ int64_t CspaceGrid::cell_of(const std::vector<double>& point) const {
   return i;
 }
 
-int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockTest& block_free) {
+int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockTest& block_test) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // Top-level blocks of up to 8 cells per axis; thread k takes blocks k, k + threads, ... Every cell's state
   // is its own test's answer (a block said free only where every cell is free), so the map does not depend
@@ -105,7 +105,7 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockT
           lo[a] = i * kTop;
           hi[a] = std::min(axes_[a].cells - 1, lo[a] + kTop - 1);
         }
-        classify_block(lo, hi, test, block_free, counts[k]);
+        classify_block(lo, hi, test, block_test, counts[k]);
       }
     } catch (...) {
       failure[k] = std::current_exception();
@@ -128,12 +128,8 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockT
   return n;
 }
 
-/// Blocks smaller than this (at the grid's edges) are tested cell by cell: a block test costs about two cell
-/// tests.
-constexpr int64_t kMinBlockCells = 32;
-
-void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const CellTest& test,
-                                const BlockTest& block_free, Counts& counts) {
+void CspaceGrid::classify_block(const std::vector<int>& lo, const std::vector<int>& hi, const CellTest& test,
+                                const BlockTest& block_test, Counts& counts) {
   int64_t cells = 1;
   for (int a = 0; a < dims(); ++a) cells *= hi[a] - lo[a] + 1;
   auto for_each_cell = [&](auto f) {
@@ -148,7 +144,7 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
       if (a < 0) return;
     }
   };
-  if (block_free && cells >= kMinBlockCells) {
+  if (block_test && cells >= kMinBlockCells) {
     std::vector<int> mid(dims());
     for (int a = 0; a < dims(); ++a) mid[a] = (lo[a] + hi[a]) / 2;
     const std::vector<double> c = centre(index(mid));
@@ -167,20 +163,23 @@ void CspaceGrid::classify_block(std::vector<int> lo, std::vector<int> hi, const 
     std::vector<double> half(dims());
     for (int a = 0; a < dims(); ++a) half[a] = std::max(c[a] - pmin[a], pmax[a] - c[a]);
     ++counts.block_tests;
-    if (block_free(c, half)) {
+    const BlockVerdict verdict = block_test(c, half);
+    if (verdict != BlockVerdict::unknown) {
+      const uint8_t to = verdict == BlockVerdict::free ? 1 : 2;
       for_each_cell([&](int64_t k) {
         if (state_[k] == 0) {
-          state_[k] = 1;
+          state_[k] = to;
           ++counts.cells;
-          ++counts.free;
+          counts.free += to == 1;
         }
       });
       return;
     }
   }
   // A block the test cannot settle whole is tested cell by cell, not halved: halves of a block near an obstacle
-  // were seldom free either, and their failed tests cost more than the cells they settled (3-9% of the
-  // shipped problems' planning).
+  // were seldom settled either, and their failed tests cost more than the cells they settled (3-9% of the
+  // shipped problems' planning with free blocks alone; with forbidden ones too, 10-16% more instructions on
+  // three of four shipped problems).
   std::vector<double> point;
   for_each_cell([&](int64_t k) {
     if (state_[k] != 0) return;

@@ -20,10 +20,15 @@ struct GridAxis {
 /// "Is the configuration at this Cspace point forbidden?" Must be thread-safe and deterministic.
 using CellTest = std::function<bool(const std::vector<double>& point)>;
 
-/// "Is every point of this box certainly free?" The box is centred on `centre` (a cell's point) with
-/// half-widths `half_extent` per axis. Must be conservative (true only when the cell test would say free at
-/// every point of the box), thread-safe and deterministic; false costs nothing but speed.
-using BlockTest = std::function<bool(const std::vector<double>& centre, const std::vector<double>& half_extent)>;
+/// What a block test proved of a box of Cspace: every point free, every point forbidden, or neither.
+enum class BlockVerdict : uint8_t { unknown, free, forbidden };
+
+/// "Is every point of this box certainly free, or certainly forbidden?" The box is centred on `centre` (a
+/// cell's point) with half-widths `half_extent` per axis. Must be conservative (free or forbidden only when
+/// the cell test would say so at every point of the box), thread-safe and deterministic; unknown costs
+/// nothing but speed.
+using BlockTest =
+    std::function<BlockVerdict(const std::vector<double>& centre, const std::vector<double>& half_extent)>;
 
 class CspaceGrid {
  public:
@@ -60,10 +65,13 @@ class CspaceGrid {
   int64_t represented_cell(const std::vector<double>& point) const;
 
   /// Classifies every cell (the paper's full slices) on `threads` threads (0: all cores); the same map at any
-  /// thread count. With `block_free`, each block of up to 8 cells per axis is first offered to it whole (a
-  /// block it does not call free is tested cell by cell), so that open space is settled without testing each
-  /// cell; the map is the same as without it. Returns the number of cells classified.
-  int64_t classify_all(const CellTest& forbidden, int threads, const BlockTest& block_free = nullptr);
+  /// thread count. With `block_test`, each block of up to 8 cells per axis (of kMinBlockCells or more) is
+  /// first offered to it whole; a block it does not settle is tested cell by cell. So open space and the
+  /// depths of obstacles are settled without testing each cell; the map is the same as without it. Returns
+  /// the number of cells classified.
+  int64_t classify_all(const CellTest& forbidden, int threads, const BlockTest& block_test = nullptr);
+  /// Smaller blocks (at the grid's edges) are tested cell by cell: a block test costs about two cell tests.
+  static constexpr int64_t kMinBlockCells = 32;
   /// Classifies one cell now if it is not yet known (lazy evaluation); returns whether it is forbidden.
   bool forbidden(int64_t cell, const CellTest& test);
   /// 0 unknown, 1 free, 2 forbidden.
@@ -89,8 +97,8 @@ class CspaceGrid {
   int64_t classified_ = 0, free_ = 0;
   int64_t cell_tests_ = 0, block_tests_ = 0;
   struct Counts { int64_t cells = 0, free = 0, cell_tests = 0, block_tests = 0; };
-  void classify_block(std::vector<int> lo, std::vector<int> hi, const CellTest& test, const BlockTest& block_free,
-                      Counts& counts);
+  void classify_block(const std::vector<int>& lo, const std::vector<int>& hi, const CellTest& test,
+                      const BlockTest& block_test, Counts& counts);
   std::vector<double> edt_sq_;
   std::vector<std::pair<int64_t, std::vector<double>>> pins_;
 };

@@ -367,7 +367,7 @@ std::vector<std::vector<double>> to_points(const CspaceGrid& grid, const std::ve
 
 GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& start, const std::vector<double>& goal,
                                const CellTest& forbidden, const GroupSearchSettings& settings,
-                               const BlockTest& block_free) {
+                               const BlockTest& block_test) {
   GroupSearchResult result;
   const bool lazy = settings.evaluation == GroupSearchSettings::Evaluation::lazy &&
                     settings.search == GroupSearchSettings::Search::cells;
@@ -378,7 +378,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   if (!lazy) {
-    grid.classify_all(forbidden, settings.threads, block_free);
+    grid.classify_all(forbidden, settings.threads, block_test);
     grid.compute_distance_transform();
   }
   result.classify_s = std::chrono::duration<double>(Clock::now() - t0).count();

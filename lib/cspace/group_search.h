@@ -55,10 +55,10 @@ struct GroupSearchResult {
 
 /// Plans from `start` to `goal` (Cspace points, inside the grid) in `grid`, classifying cells with
 /// `forbidden` as needed. Deterministic: the same inputs give the same path at any thread count.
-/// `block_free`, when given, settles boxes of free cells at once in eager classification (cspace_grid.h);
-/// it changes the speed, never the result.
+/// `block_test`, when given, settles boxes of free or forbidden cells at once in eager classification
+/// (cspace_grid.h); it changes the speed, never the result.
 GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& start, const std::vector<double>& goal,
                                const CellTest& forbidden, const GroupSearchSettings& settings,
-                               const BlockTest& block_free = nullptr);
+                               const BlockTest& block_test = nullptr);
 
 }  // namespace anthroplan

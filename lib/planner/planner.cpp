@@ -585,7 +585,9 @@ class Planner {
       // A box of the group's Cspace is free when, at its centre, every checked link keeps more clearance
       // than it can move within the box: its own joints by the box's half-widths, earlier groups' joints as
       // far as their paths take them over the box's range of t, and lookahead joints with their progress.
-      auto block_free = [&](const std::vector<double>& c, const std::vector<double>& half) {
+      // It is forbidden when some link lies deeper in an obstacle (or another link) than it can move: every
+      // cell's test checks the whole query, so it says forbidden too.
+      auto block_test = [&](const std::vector<double>& c, const std::vector<double>& half) {
         thread_local Eigen::VectorXd q, lo, hi, dev;  // reused: no allocation per block
         thread_local LinkMargins margins;
         thread_local FigureState state;
@@ -608,7 +610,8 @@ class Planner {
         }
         bound_.link_margins(dev, margins);
         forward_kinematics(figure_, q, state);
-        return world_.clear_by(state, query, margins, false);
+        if (world_.clear_by(state, query, margins, false)) return BlockVerdict::free;
+        return world_.collides_throughout(state, query, margins) ? BlockVerdict::forbidden : BlockVerdict::unknown;
       };
       const auto tg = Clock::now();
       GroupSearchResult found;
@@ -667,7 +670,7 @@ class Planner {
           found = search_group(grid, from, to, forbidden, probe);
           probe_failed = !found.found;
         }
-        if (!probe_failed) found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_free) : BlockTest());
+        if (!probe_failed) found = search_group(grid, from, to, forbidden, s, blocks ? BlockTest(block_test) : BlockTest());
         // Guesses that differ in nothing fail alike.
         if (!found.found && may_skip) others_hopeless = common_failed || !guesses_differ;
         if (settings_.on_group_search)

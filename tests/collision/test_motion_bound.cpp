@@ -186,10 +186,14 @@ Eigen::VectorXd upper(const Figure& f) {
   return v;
 }
 
-/// Every configuration in the box around q that the margins were computed for is free, by the exact test.
-/// `around`: box centres drawn this far from `home` (0: anywhere within the limits).
-void expect_clear_by_is_sound(const CollisionWorld& world, uint64_t seed, int trials, double spread, double around = 0,
-                              const Eigen::VectorXd& home = {}) {
+/// What a box proof claims: every configuration in the box free (clear_by), or every one colliding
+/// (collides_throughout).
+enum class Claim { free, colliding };
+
+/// Every configuration in the box around q that the margins were computed for is what the proof claims, by the
+/// exact test. `around`: box centres drawn this far from `home` (0: anywhere within the limits).
+void expect_box_proofs_are_sound(const CollisionWorld& world, Claim claim, uint64_t seed, int trials, double spread,
+                                 double around = 0, const Eigen::VectorXd& home = {}) {
   const Figure& figure = world.figure();
   const MotionBound bound(world);
   Rng rng(seed);
@@ -208,13 +212,15 @@ void expect_clear_by_is_sound(const CollisionWorld& world, uint64_t seed, int tr
     }
     bound.link_margins(half, margins);
     forward_kinematics(figure, q, state);
-    if (!world.clear_by(state, world.full_query(), margins, trial % 2 == 0)) continue;
+    const bool proof = claim == Claim::free ? world.clear_by(state, world.full_query(), margins, trial % 2 == 0)
+                                            : world.collides_throughout(state, world.full_query(), margins);
+    if (!proof) continue;
     ++proven;
     for (int k = 0; k < 6; ++k) {
       Eigen::VectorXd p = q;
       for (int d = 0; d < figure.dof_count(); ++d) p[d] += half[d] * (k == 0 ? (rng.uniform() < 0.5 ? -1 : 1) : rng.uniform(-1, 1));
       forward_kinematics(figure, p, state);
-      ASSERT_FALSE(world.in_collision_exact(state, world.full_query())) << "trial " << trial;
+      ASSERT_EQ(world.in_collision_exact(state, world.full_query()), claim == Claim::colliding) << "trial " << trial;
     }
   }
   EXPECT_GT(proven, trials / 100);  // not vacuous
@@ -223,13 +229,25 @@ void expect_clear_by_is_sound(const CollisionWorld& world, uint64_t seed, int tr
 TEST(ClearBy, ProvenBoxesAreFreeForBaxterOnTheBookshelf) {
   const Problem p = test::baxter_problem(test::kMbmEasy, 1);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  expect_clear_by_is_sound(world, 3, 1500, 0.05);
+  expect_box_proofs_are_sound(world, Claim::free, 3, 1500, 0.05);
 }
 
 TEST(ClearBy, ProvenBoxesAreFreeForTheHumanInTheClutteredRoom) {
   const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  expect_clear_by_is_sound(world, 5, 1500, 0.05, 0.8, p.start);
+  expect_box_proofs_are_sound(world, Claim::free, 5, 1500, 0.05, 0.8, p.start);
+}
+
+TEST(CollidesThroughout, ProvenBoxesCollideForBaxterOnTheBookshelf) {
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_box_proofs_are_sound(world, Claim::colliding, 7, 1500, 0.05);
+}
+
+TEST(CollidesThroughout, ProvenBoxesCollideForTheHumanInTheClutteredRoom) {
+  const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_box_proofs_are_sound(world, Claim::colliding, 9, 1500, 0.05, 0.8, p.start);
 }
 
 /// A problem, its collision world and a certifier of the whole query at a 0.01 step.

@@ -1,6 +1,8 @@
 // The basic algorithm on constructed Cspaces with known answers.
 #include <gtest/gtest.h>
 
+#include <mutex>
+
 #include <atomic>
 #include <cmath>
 
@@ -289,6 +291,42 @@ TEST(GroupSearch, ThreadCountDoesNotChangeTheResult) {
   EXPECT_FALSE(paths[0].empty());
   EXPECT_EQ(paths[0], paths[1]);
   EXPECT_EQ(paths[0], paths[2]);
+}
+
+TEST(CspaceGrid, BlocksSettledWholeGiveTheMapOfTheCellTests) {
+  // A ball of forbidden cells in a 40 x 40 x 40 grid. The block test proves a box free when it misses the
+  // ball, forbidden when it lies inside it, and nothing else: the map must be the cell tests' map, at one
+  // and two threads, with start and goal pinned off their cells' centres.
+  const auto r2 = [](const std::vector<double>& p) {
+    return (p[0] - 0.5) * (p[0] - 0.5) + (p[1] - 0.45) * (p[1] - 0.45) + (p[2] - 0.55) * (p[2] - 0.55);
+  };
+  const CellTest test = [&](const std::vector<double>& p) { return r2(p) < 0.3 * 0.3; };
+  int64_t proven_free = 0, proven_forbidden = 0;
+  std::mutex m;
+  const BlockTest block = [&](const std::vector<double>& c, const std::vector<double>& half) {
+    const double reach = std::sqrt(half[0] * half[0] + half[1] * half[1] + half[2] * half[2]);
+    const double d = std::sqrt(r2(c));
+    const BlockVerdict v = d - reach > 0.3 ? BlockVerdict::free : d + reach < 0.3 ? BlockVerdict::forbidden
+                                                                                   : BlockVerdict::unknown;
+    std::lock_guard<std::mutex> lock(m);
+    proven_free += v == BlockVerdict::free;
+    proven_forbidden += v == BlockVerdict::forbidden;
+    return v;
+  };
+  const std::vector<GridAxis> axes{{0, 1, 40}, {0, 1, 40}, {0, 1, 40}};
+  CspaceGrid cells(axes);
+  cells.classify_all(test, 1);
+  for (int threads : {1, 2}) {
+    CspaceGrid blocks(axes);
+    blocks.pin({0.013, 0.5, 0.5});  // inside a free block: the box grows to hold it
+    blocks.pin({0.5, 0.45, 0.551});  // the ball's centre
+    blocks.classify_all(test, threads, block);
+    EXPECT_LT(blocks.cell_tests(), cells.cell_tests() / 2);  // the blocks settled more than half the grid
+    EXPECT_EQ(blocks.free_fraction(), cells.free_fraction());
+    for (int64_t c = 0; c < cells.cell_count(); ++c) ASSERT_EQ(blocks.state(c), cells.state(c)) << c;
+  }
+  EXPECT_GT(proven_free, 0);
+  EXPECT_GT(proven_forbidden, 0);
 }
 
 TEST(CspaceGrid, DistanceTransformMatchesBruteForce) {
