@@ -17,6 +17,8 @@ namespace anthroplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Room for rounding where a link's bounding sphere stands in for its points (m).
+constexpr double kBoundSlack_m = 1e-12;
 /// Added to both ends of a clearance interval for the rounding of transformed coordinates.
 constexpr double kClearanceSlack_m = 1e-7;
 /// A separating plane proves two links apart when they lie at least this far from it, which covers the
@@ -956,14 +958,14 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
   thread_local std::vector<Vec3> hull_W;
   const Vec3 centre_W = transform_point(X_WB, g.bound_B.center);
-  const double reach = g.bound_B.radius + any_m;
+  const double radius = g.bound_B.radius;
+  const double reach = radius + any_m;
   // A non-convex piece in reach has no face planes: settled before collecting the pieces near the link (a
   // large mesh's triangles in reach are many).
   for (int k : nonconvex_pieces_)
     if (box_distance(env_->pieces()[k].bounds, centre_W) <= reach) return false;
   env_->nearby_pieces(centre_W, reach, hits);
   hull_W.clear();
-  for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
   for (const auto& h : hits) {
     const ObstaclePiece& piece = env_->pieces()[h.piece];
     if (!piece.convex || h.inside) return false;
@@ -973,12 +975,24 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
       // Displacement along n: |n_z| times the vertical bound plus |n_xy| times the bound in any direction.
       const double nz = std::abs(n.z());
       const double along = nz * vertical_m + std::sqrt(std::max(0.0, 1.0 - nz * nz)) * any_m;
-      double least = kInf;
-      for (const Vec3& v : hull_W) least = std::min(least, n.dot(v) - pl[3]);
-      if (least > along + 1e-9) {
+      const double needed = along + 1e-9;  // every hull vertex farther than this beyond the plane
+      // The hull lies in the link's bound: its centre's distance to the plane, less or plus the radius, bounds
+      // the vertices' (with room for rounding), so most planes are settled without them.
+      const double centre_beyond = n.dot(centre_W) - pl[3];
+      if (centre_beyond + radius + kBoundSlack_m <= needed) continue;  // no vertex can be far enough
+      if (centre_beyond - radius - kBoundSlack_m > needed) {
         separated = true;
         break;
       }
+      if (hull_W.empty())
+        for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
+      separated = true;
+      for (const Vec3& v : hull_W)
+        if (!(n.dot(v) - pl[3] > needed)) {
+          separated = false;
+          break;
+        }
+      if (separated) break;
     }
     if (!separated) return false;
   }
