@@ -58,13 +58,18 @@ SegmentCertificate PathCertifier::segment(const Eigen::VectorXd& a, const Eigen:
     const double half = 0.5 * (u1 - u0);
     bound_.link_margins(abs_delta * half, margins);
     at(mid);
-    if (world_.clear_by(state, query_, margins)) continue;
+    // The clearance refinement (costly) only where the alternative is a discrete check: a longer piece
+    // that the cheaper tiers cannot prove is halved instead. (MotionBenchMaker easy 1-100 and the shipped
+    // problems: the same certificates, continuous or at the same step, as refining every piece; easy 0003's
+    // certificate 45 M to 30 M instructions.)
+    const bool leaf = full_step * (u1 - u0) <= discrete_step_;
+    if (world_.clear_by(state, query_, margins, leaf)) continue;
     if (world_.in_collision(state, query_)) {
       out.free = false;
       out.collision_at = mid;
       return out;
     }
-    if (full_step * (u1 - u0) <= discrete_step_) {
+    if (leaf) {
       out.continuous = false;
       out.max_discrete_step = std::max(out.max_discrete_step, full_step * half);
       for (double u : {u0, u1})
