@@ -8,10 +8,10 @@
 ///    link pairs, against a distance field of the other link in its own frame), then exact Embree point
 ///    distances; then points certainly inside (a collision), a plane separating the convex hulls (free),
 ///    or, for convex shapes, a proven overlap of the hulls or an obstacle's surface point inside the link (a
-///    collision); and the exact CGAL test only where those could not decide. It never says free where the exact test says collision, and the fallback
-///    makes it agree with the exact test everywhere (but for overlaps thinner than 1 nm). Each thread remembers,
-///    per world, the balls its field look-ups proved free, so that the next check of a sphere that has moved
-///    little needs none (collision_world.cpp, FreeBalls).
+///    collision); and the exact CGAL test only where those could not decide. It never says free where the
+///    exact test says collision, and the fallback makes it agree with the exact test everywhere (but for
+///    overlaps thinner than 1 nm). Each thread remembers, per world, the balls its field look-ups proved free,
+///    so that the next check of a sphere that has moved little needs none (collision_world.cpp, FreeBalls).
 #include <algorithm>
 #include <atomic>
 #include <memory>

@@ -226,27 +226,17 @@ void expect_box_proofs_are_sound(const CollisionWorld& world, Claim claim, uint6
   EXPECT_GT(proven, trials / 100);  // not vacuous
 }
 
-TEST(ClearBy, ProvenBoxesAreFreeForBaxterOnTheBookshelf) {
+TEST(BoxProofs, ProvenBoxesAreFreeOrCollidingAsClaimedForBaxterOnTheBookshelf) {
   const Problem p = test::baxter_problem(test::kMbmEasy, 1);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
   expect_box_proofs_are_sound(world, Claim::free, 3, 1500, 0.05);
-}
-
-TEST(ClearBy, ProvenBoxesAreFreeForTheHumanInTheClutteredRoom) {
-  const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  expect_box_proofs_are_sound(world, Claim::free, 5, 1500, 0.05, 0.8, p.start);
-}
-
-TEST(CollidesThroughout, ProvenBoxesCollideForBaxterOnTheBookshelf) {
-  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
   expect_box_proofs_are_sound(world, Claim::colliding, 7, 1500, 0.05);
 }
 
-TEST(CollidesThroughout, ProvenBoxesCollideForTheHumanInTheClutteredRoom) {
+TEST(BoxProofs, ProvenBoxesAreFreeOrCollidingAsClaimedForTheHumanInTheClutteredRoom) {
   const Problem p = load_problem(test::kData + "/problems/human_clutter.yaml");
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  expect_box_proofs_are_sound(world, Claim::free, 5, 1500, 0.05, 0.8, p.start);
   expect_box_proofs_are_sound(world, Claim::colliding, 9, 1500, 0.05, 0.8, p.start);
 }
 
