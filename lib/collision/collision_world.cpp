@@ -621,11 +621,11 @@ bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int lin
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   auto holds_nearest = [&](const Sphere& s) {
     const Vec3 c_W = transform_point(X_WB, s.center);
-    Vec3 q_W = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // set only when a surface is in reach
-    const double d = env_->signed_distance(c_W, s.radius, &q_W);
-    if (!(d < s.radius)) return false;  // no obstacle surface within the sphere, and its centre outside them
-    if (d < 0 && g.holds(s.center)) return true;
-    return g.holds(inverse_transform_point(X_WB, q_W));
+    Vec3 q_W;
+    if (env_->surface_distance(c_W, s.radius, &q_W) <= s.radius && g.holds(inverse_transform_point(X_WB, q_W)))
+      return true;
+    // No surface point found held: the centre itself, when the link holds it and it lies inside an obstacle.
+    return g.holds(s.center) && env_->inside(c_W);
   };
   for (const Sphere& s : g.cover_B.spheres)
     if (holds_nearest(s)) return true;

@@ -378,6 +378,12 @@ double closed_form_closest(const ObstaclePiece& b, const Vec3& p, Vec3& closest)
 
 double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
   const bool in = inside(p);
+  const double d = surface_distance(p, max_m, closest_W);
+  if (!std::isfinite(d)) return in ? -max_m : d;
+  return in ? -d : d;
+}
+
+double EnvironmentGeometry::surface_distance(const Vec3& p, double max_m, Vec3* closest_W) const {
   if (pieces_.empty()) return std::numeric_limits<double>::infinity();
   QueryState s{&pieces_, &embree_->geometry_piece, extent_, p, std::numeric_limits<double>::infinity(), Vec3::Zero()};
   for (int i : closed_form_pieces_) {
@@ -394,10 +400,9 @@ double EnvironmentGeometry::signed_distance(const Vec3& p, double max_m, Vec3* c
   if (!embree_empty_)
     point_query(embree_->scene, p, std::isfinite(s.best_sq) ? std::min(max_m, std::sqrt(s.best_sq)) : max_m, extent_,
                 closest_point_callback, &s);
-  if (!std::isfinite(s.best_sq)) return in ? -max_m : std::numeric_limits<double>::infinity();
+  if (!std::isfinite(s.best_sq)) return std::numeric_limits<double>::infinity();
   if (closest_W) *closest_W = s.closest;
-  const double d = std::sqrt(s.best_sq);
-  return in ? -d : d;
+  return std::sqrt(s.best_sq);
 }
 
 namespace {

@@ -71,6 +71,9 @@ class EnvironmentGeometry {
   /// inside an obstacle (minus the surface distance, or -max_m when no surface lies within max_m). Writes the nearest surface point when asked and found.
   /// O(log n) through Embree's BVH.
   double signed_distance(const Vec3& p, double max_m = 1e300, Vec3* closest_W = nullptr) const;
+  /// The same without the sign: the exact distance from p to the nearest obstacle surface when one lies within
+  /// max_m (and that surface point, when asked), else +infinity. No inside test.
+  double surface_distance(const Vec3& p, double max_m = 1e300, Vec3* closest_W = nullptr) const;
 
   /// True when the ball of radius r around p holds no point of any obstacle: exact (double precision; box
   /// pieces in closed form), stopping at the first piece that comes within r. Cheaper than signed_distance.
