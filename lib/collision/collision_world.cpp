@@ -56,6 +56,15 @@ bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, con
   return false;
 }
 
+/// True when some of the points (frame B, placed in the field's frame F by X_FB) lies deeper inside the field's
+/// solids than depth_m, by the field's upper bound of the signed distance (with depth 0: inside them).
+bool some_point_deeper(const EnvironmentGeometry& field, const Pose& X_FB, const std::vector<Vec3>& points_B,
+                       double depth_m) {
+  for (const Vec3& p : points_B)
+    if (field.distance_upper_bound(transform_point(X_FB, p)) + depth_m < 0) return true;
+  return false;
+}
+
 /// Marks a child sphere in cover_clear_indexed's calls: it has no index of its own.
 constexpr size_t kChildSphere = ~size_t{0};
 /// A link pair without free-ball slots (one the figure does not check).
@@ -609,10 +618,7 @@ HullRelation CollisionWorld::link_pair_hull_relation(const FigureState& state, i
 
 bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {
   if (link_has_allowed_obstacle_[link]) return false;  // the field holds every obstacle
-  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  for (const Vec3& p : links_[link].probes_B)
-    if (env_->distance_upper_bound(transform_point(X_WB, p)) < 0) return true;
-  return false;
+  return some_point_deeper(*env_, state.X_WB[figure_.links()[link].body], links_[link].probes_B, 0.0);
 }
 
 bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int link) const {
@@ -637,10 +643,7 @@ bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int lin
 
 bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) const {
   const Pose X_BA = relative_pose(state.X_WB[figure_.links()[b].body], state.X_WB[figure_.links()[a].body]);
-  const EnvironmentGeometry& field = link_field(b);
-  for (const Vec3& p : links_[a].probes_B)
-    if (field.distance_upper_bound(transform_point(X_BA, p)) < 0) return true;
-  return false;
+  return some_point_deeper(link_field(b), X_BA, links_[a].probes_B, 0.0);
 }
 
 bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuery::BodyCheck& bc, bool fallback) const {
@@ -1011,8 +1014,7 @@ bool CollisionWorld::collides_throughout(const FigureState& state, const Collisi
       if (link_has_allowed_obstacle_[l]) continue;  // the field holds every obstacle
       const double m = margins.any_m[l];
       if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
-      for (const Vec3& p : g.deep_probes_B)
-        if (env_->distance_upper_bound(transform_point(X_WB, p)) + m < 0) return true;
+      if (some_point_deeper(*env_, X_WB, g.deep_probes_B, m)) return true;
     }
   }
   for (auto [a, b] : query.self_pairs_) {
@@ -1024,8 +1026,7 @@ bool CollisionWorld::collides_throughout(const FigureState& state, const Collisi
       const Pose X_OI = relative_pose(state.X_WB[figure_.links()[outer].body], state.X_WB[figure_.links()[inner].body]);
       const EnvironmentGeometry& field = link_field(outer);
       if (field.distance_lower_bound(transform_point(X_OI, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
-      for (const Vec3& p : g.deep_probes_B)
-        if (field.distance_upper_bound(transform_point(X_OI, p)) + m < 0) return true;
+      if (some_point_deeper(field, X_OI, g.deep_probes_B, m)) return true;
     }
   }
   return false;
