@@ -199,13 +199,56 @@ class Planner {
     return to_start + to_goal > 0 ? to_start / (to_start + to_goal) : 0.0;
   }
 
+  /// Whether the points path[a..b] are all free (`forbidden` false), settled from the first on. With a block
+  /// test, runs of points are first given to it as the box that holds them: a run it proves free is passed
+  /// and the next run is twice as long; one it cannot settle is halved, and below kMinLineRun points each
+  /// point is checked alone (a block test costs a few checks).
+  static bool samples_free(const std::vector<std::vector<double>>& path, int a, int b,
+                           const std::function<bool(const std::vector<double>&)>& forbidden, const BlockTest& block_test) {
+    constexpr int kMinLineRun = 8;
+    int run = block_test ? 2 * kMinLineRun : 0;
+    std::vector<double> lo, hi, centre, half;
+    for (int i = a; i <= b;) {
+      const int n = std::min(run, b - i + 1);
+      if (n < kMinLineRun) {
+        for (const int end = std::min(b, i + kMinLineRun - 1); i <= end; ++i)
+          if (forbidden(path[i])) return false;
+        run = block_test ? 2 * kMinLineRun : 0;
+        continue;
+      }
+      lo = hi = path[i];
+      for (int m = i + 1; m < i + n; ++m)
+        for (size_t j = 0; j < lo.size(); ++j) {
+          lo[j] = std::min(lo[j], path[m][j]);
+          hi[j] = std::max(hi[j], path[m][j]);
+        }
+      centre.resize(lo.size());
+      half.resize(lo.size());
+      for (size_t j = 0; j < lo.size(); ++j) {
+        centre[j] = 0.5 * (lo[j] + hi[j]);
+        half[j] = 0.5 * (hi[j] - lo[j]);
+      }
+      const BlockVerdict verdict = block_test(centre, half);
+      if (verdict == BlockVerdict::forbidden) return false;
+      if (verdict == BlockVerdict::free) {
+        i += n;
+        run = 2 * n;
+      } else {
+        run = n / 2;
+      }
+    }
+    return true;
+  }
+
   /// The motion group k's joints were assumed to make while earlier groups planned with lookahead: the
   /// straight line from start to goal at the preceding group's progress (t from 0 to 1 at 4 x resolution
   /// samples). With lookahead, when that motion is free at those samples it is group k's path: no grid
   /// needed. A group that finds no path at all may also take it unchecked (`forbidden` null), for the
-  /// local repair to fix.
+  /// local repair to fix. With a block test, runs of samples are settled at once by the box that holds them
+  /// (a sound test: the verdict is the samples' own), halved where it cannot tell, down to single samples.
   bool assumed_path(int k, const std::vector<double>& from, const std::vector<double>& to,
-                    const std::function<bool(const std::vector<double>&)>& forbidden, GroupSearchResult& out) const {
+                    const std::function<bool(const std::vector<double>&)>& forbidden, GroupSearchResult& out,
+                    const BlockTest& block_test = nullptr) const {
     std::vector<std::vector<double>> path;
     if (!groups_[k].has_parameter) {
       path = {from, to};
@@ -217,9 +260,9 @@ class Planner {
         const double u = progress(prev, paths_[k - 1].at(t));
         std::vector<double> p{t};
         for (size_t j = 1; j < from.size(); ++j) p.push_back(from[j] + u * (to[j] - from[j]));
-        if (forbidden && i > 0 && i < samples && forbidden(p)) return false;
         path.push_back(std::move(p));
       }
+      if (forbidden && !samples_free(path, 1, samples - 1, forbidden, block_test)) return false;
       path.front() = from;
       path.back() = to;
     }
@@ -587,7 +630,7 @@ class Planner {
       // far as their paths take them over the box's range of t, and lookahead joints with their progress.
       // It is forbidden when some link lies deeper in an obstacle (or another link) than it can move: every
       // cell's test checks the whole query, so it says forbidden too.
-      auto block_test = [&](const std::vector<double>& c, const std::vector<double>& half) {
+      auto block_verdict = [&](const std::vector<double>& c, const std::vector<double>& half, bool may_forbid) {
         thread_local Eigen::VectorXd q, lo, hi, dev;  // reused: no allocation per block
         thread_local LinkMargins margins;
         thread_local FigureState state;
@@ -611,8 +654,19 @@ class Planner {
         bound_.link_margins(dev, margins);
         forward_kinematics(figure_, q, state);
         if (world_.clear_by(state, query, margins, false)) return BlockVerdict::free;
-        return world_.collides_throughout(state, query, margins) ? BlockVerdict::forbidden : BlockVerdict::unknown;
+        return may_forbid && world_.collides_throughout(state, query, margins) ? BlockVerdict::forbidden
+                                                                               : BlockVerdict::unknown;
       };
+      auto block_test = [&](const std::vector<double>& c, const std::vector<double>& half) {
+        return block_verdict(c, half, true);
+      };
+      // The straight line's runs of samples lie near its free cells' boundary or far from all obstacles:
+      // proving one forbidden seldom happens, so only freedom is tried.
+      auto line_block_test = [&](const std::vector<double>& c, const std::vector<double>& half) {
+        return block_verdict(c, half, false);
+      };
+      // (The motion bound is of the planning world: not for a linkage's own world.)
+      const bool line_blocks = settings_.block_classification && &checker == &world_;
       const auto tg = Clock::now();
       GroupSearchResult found;
       bool others_hopeless = false;  // the other lookahead guesses cannot find a path either
@@ -621,7 +675,8 @@ class Planner {
         found.found = true;
         found.path = {from, to};
         found.clearance_cells_used = s.clearance_cells;
-      } else if (lookahead && pose_mode[k] == 0 && g.has_parameter && assumed_path(k, from, to, forbidden, found)) {
+      } else if (lookahead && pose_mode[k] == 0 && g.has_parameter &&
+                 assumed_path(k, from, to, forbidden, found, line_blocks ? BlockTest(line_block_test) : BlockTest())) {
         // The straight line was free: no grid searched. A picture still wants the group's Cspace, so with
         // a snapshot observer the grid is classified for it (after the timing that counts).
         if (settings_.on_group_search) {
