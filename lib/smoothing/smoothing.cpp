@@ -215,17 +215,36 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     if (c > 0) moving_links.push_back(l);
   }
   wp.moving = certifier.world().make_query(moving_links, {});
-  // Required of each link: the safety distance, or its least clearance along the input where that was less
-  // (the ends may lie closer than the safety distance; shortcuts may have cut closer: the optimization
-  // restores it).
+  // Required of each link: the safety distance where its least clearance along the input (`kept`) was that
+  // much, and elsewhere at least the path's least clearance at its ends (no path keeps more than its start and
+  // goal have: the human's feet and the robot's tracks are 1 cm above the floor), so that links the input ran
+  // nearer an obstacle than that are pushed away, where the geometry allows it.
   wp.cutoff = s.safety_distance_m + 0.05;
-  wp.required.assign(moving_links.size(), s.safety_distance_m);
+  std::vector<double> kept(moving_links.size(), s.safety_distance_m);
   std::vector<double> value;
   for (const auto& q : resample_path(trajectory, s.max_point_step)) {
     wp.clearances(q, value, nullptr);
-    for (size_t l = 0; l < value.size(); ++l) wp.required[l] = std::min(wp.required[l], value[l]);
+    for (size_t l = 0; l < value.size(); ++l) kept[l] = std::min(kept[l], value[l]);
   }
-  for (double& r : wp.required) r -= 1e-6;
+  double ends_clearance = s.safety_distance_m;
+  for (const Eigen::VectorXd* q : {&trajectory.front(), &trajectory.back()}) {
+    wp.clearances(*q, value, nullptr);
+    for (double v : value) ends_clearance = std::min(ends_clearance, v);
+  }
+  for (double& r : kept) r -= 1e-6;
+  wp.required.resize(kept.size());
+  for (size_t l = 0; l < kept.size(); ++l) wp.required[l] = std::max(kept[l], ends_clearance - 1e-6);
+  // Where those requirements cannot all be met (a hand through a narrow aperture), the optimizer may end short
+  // of them: its result is kept when no link there comes nearer an obstacle than the input's least clearance
+  // (`least`), and otherwise the optimization runs again requiring of each link only what it kept.
+  const double least = kept.empty() ? 0.0 : *std::min_element(kept.begin(), kept.end());
+  auto keeps_least = [&](const WaypointProblem& p, const std::vector<double>& x) {
+    WaypointProblem check = p;
+    check.required.assign(p.required.size(), least);
+    std::vector<double> shortfall(check.constraints());
+    check.constraint_values(x.data(), shortfall.data(), nullptr);
+    return *std::max_element(shortfall.begin(), shortfall.end()) <= kConstraintTolerance;
+  };
   // Two starts, optimized side by side (each deterministic on its own): the waypoints of the shortcut path,
   // and the straight motion from the first point to the last through as many waypoints, which mostly collides
   // and is first pushed out of collision. It escapes detours that the shortcut path's topology keeps (a base
@@ -257,6 +276,11 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   parallel_for(2, [&](size_t which) {
     if (which == 0) {
       out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
+      if (!keeps_least(wp, best) && wp.required != kept) {
+        wp.required = kept;
+        best = start_of(wp);
+        out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
+      }
       return;
     }
     // Out of collision first (a penalty, unconstrained but for the limits), then as the first start. Given up

@@ -16,8 +16,9 @@ struct SmoothingSettings {
   /// NLopt: gradient-based (CCSAQ, of the MMA family, with analytic gradients) or derivative-free (COBYLA), for
   /// the ablation.
   enum class Algorithm { gradient, derivative_free } algorithm = Algorithm::gradient;
-  /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or the
-  /// least clearance along the input where that was less (measured by sphere covers: lower bounds).
+  /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or where the
+  /// input came nearer, the least clearance of the input's start and goal (measured by sphere covers: lower
+  /// bounds; see smooth_trajectory for what happens where that cannot be met).
   double safety_distance_m = 0.02;
   int shortcut_tries = 300;
   /// Partial shortcuts (one joint at a time, path_certificate.h) on the shortcut path split into about

@@ -194,6 +194,34 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
 }
 
 
+TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
+  // Both plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
+  // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance
+  // (up to the safety distance), give or take what it dips between the optimizer's constraint points (up to
+  // 2 mm on human48_two_apertures). Requiring no more than each link's own least clearance, as the smoother
+  // did before, the two came to 8.7 mm (ends 10 mm) and 6.4 mm (ends 11.9 mm).
+  for (const std::string name : {"three_doorways", "human48_two_apertures"}) {
+    SCOPED_TRACE(name);
+    Planned p(name);
+    ASSERT_EQ(p.result.status, "solved");
+    double ends = 1.0;
+    for (const Eigen::VectorXd* q : {&p.problem.start, &p.problem.goal}) {
+      FigureState state;
+      forward_kinematics(*p.problem.figure, *q, state);
+      std::vector<DistanceBound> bounds;
+      p.world->link_clearance_lower_bounds(state, p.world->full_query(), 0.1, bounds);
+      for (const DistanceBound& b : bounds) ends = std::min(ends, b.lower_m);
+    }
+    SmoothingSettings s;
+    PlanResult a = p.result;
+    smooth_plan(*p.world, 0.01, s, a);
+    ASSERT_TRUE(a.certified);
+    const double wanted = std::min(s.safety_distance_m, ends);
+    EXPECT_LT(a.raw_metrics.min_clearance_m, wanted - 1e-3);
+    EXPECT_GE(a.metrics.min_clearance_m, wanted - 3e-3);
+  }
+}
+
 TEST(PartialShortcuts, ShortenOneJointAtATimeKeepTheEndsAndTheCertificate) {
   const Planned planned("box_reach");
   ASSERT_EQ(planned.result.status, "solved");
