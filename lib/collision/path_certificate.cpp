@@ -330,18 +330,25 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   const int dofs = static_cast<int>(path.front().size());
   std::vector<double> old_least;
   std::vector<Eigen::VectorXd> trial;
-  // Per joint, the certifier's links it moves and the pairs with one of them (built when first drawn).
+  // Per joint, the certifier's links it moves and the pairs it moves relative to each other (built when first
+  // drawn). A trial changes only joint d, so a pair whose relative pose d does not change (d above their
+  // common ancestor: the base joints, for every pair) moves along the trial's segments exactly as along the
+  // path's, which are certified.
   std::vector<std::unique_ptr<CollisionQuery>> moved_by(dofs);
   auto moved_query = [&](int d) -> const CollisionQuery& {
     if (!moved_by[d]) {
       const Eigen::MatrixXd& c = certifier.bound().coefficients();
       auto moves = [&](int l) { return c(l, d) > 0; };
+      Eigen::VectorXd unit = Eigen::VectorXd::Zero(dofs);
+      unit[d] = 1.0;
+      LinkMargins by_d;
+      certifier.bound().link_margins(unit, by_d);
       std::vector<int> links;
       std::vector<std::pair<int, int>> pairs;
       for (int l : certifier.query().environment_links())
         if (moves(l)) links.push_back(l);
       for (const auto& [a, b] : certifier.query().self_pairs())
-        if (moves(a) || moves(b)) pairs.emplace_back(a, b);
+        if (by_d.pair_m(a, b) > 0) pairs.emplace_back(a, b);
       moved_by[d] = std::make_unique<CollisionQuery>(certifier.world().make_query(std::move(links), std::move(pairs)));
     }
     return *moved_by[d];
