@@ -409,7 +409,8 @@ class Planner {
   }
 
   /// A query split in two: the links and link pairs that none of `dofs` moves, and the rest (a pair is moved
-  /// when either link is). Used twice: with group k's own DOFs, the first part is posed by t alone in its grid
+  /// when the DOFs move its links relative to each other: one of them below the pair's common ancestor; a pair's
+  /// verdict depends on nothing else). Used twice: with group k's own DOFs, the first part is posed by t alone in its grid
   /// (earlier groups played back, later ones with their lookahead progress) and has one verdict per slice of
   /// t; with the later DOFs whose start and goal differ, the first part is posed alike by every lookahead
   /// guess (the straight line, held at the goal, held at the start).
@@ -427,10 +428,14 @@ class Planner {
           break;
         }
     auto moved = [&](int l) { return moved_link[l] != 0; };
+    Eigen::VectorXd unit = Eigen::VectorXd::Zero(figure_.dof_count());
+    for (int d : dofs) unit[d] = 1.0;
+    LinkMargins relative;
+    bound_.link_margins(unit, relative);
     std::vector<int> unmoved_links, moved_links;
     std::vector<std::pair<int, int>> unmoved_pairs, moved_pairs;
     for (int l : query.environment_links()) (moved(l) ? moved_links : unmoved_links).push_back(l);
-    for (auto [a, b] : query.self_pairs()) (moved(a) || moved(b) ? moved_pairs : unmoved_pairs).emplace_back(a, b);
+    for (auto [a, b] : query.self_pairs()) (relative.pair_m(a, b) > 0 ? moved_pairs : unmoved_pairs).emplace_back(a, b);
     QuerySplit out;
     out.unmoved_any = !unmoved_links.empty() || !unmoved_pairs.empty();
     out.moved_any = !moved_links.empty() || !moved_pairs.empty();
