@@ -119,4 +119,12 @@ void MotionBound::link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margi
   margins.chain_shared = &chain_shared_;
 }
 
+LinkMargins MotionBound::moved_by(const std::vector<int>& dofs) const {
+  Eigen::VectorXd unit = Eigen::VectorXd::Zero(c_.cols());
+  for (int d : dofs) unit[d] = 1.0;
+  LinkMargins margins;
+  link_margins(unit, margins);
+  return margins;
+}
+
 }  // namespace anthroplan

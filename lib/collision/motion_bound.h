@@ -26,6 +26,10 @@ class MotionBound {
   /// in its frame). Links without geometry get 0. @pre abs_dq.size() == dof_count.
   void link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margins) const;
 
+  /// link_margins for a change of 1 in each of `dofs` (and none in the others): a link those DOFs move has
+  /// any_m > 0, a pair they move relative to each other pair_m > 0.
+  LinkMargins moved_by(const std::vector<int>& dofs) const;
+
   /// The coefficient matrices: rows links, columns DOFs.
   const Eigen::MatrixXd& coefficients() const { return c_; }
   const Eigen::MatrixXd& vertical_coefficients() const { return cz_; }

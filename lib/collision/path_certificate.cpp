@@ -337,16 +337,11 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   std::vector<std::unique_ptr<CollisionQuery>> moved_by(dofs);
   auto moved_query = [&](int d) -> const CollisionQuery& {
     if (!moved_by[d]) {
-      const Eigen::MatrixXd& c = certifier.bound().coefficients();
-      auto moves = [&](int l) { return c(l, d) > 0; };
-      Eigen::VectorXd unit = Eigen::VectorXd::Zero(dofs);
-      unit[d] = 1.0;
-      LinkMargins by_d;
-      certifier.bound().link_margins(unit, by_d);
+      const LinkMargins by_d = certifier.bound().moved_by({d});
       std::vector<int> links;
       std::vector<std::pair<int, int>> pairs;
       for (int l : certifier.query().environment_links())
-        if (moves(l)) links.push_back(l);
+        if (by_d.any_m[l] > 0) links.push_back(l);
       for (const auto& [a, b] : certifier.query().self_pairs())
         if (by_d.pair_m(a, b) > 0) pairs.emplace_back(a, b);
       moved_by[d] = std::make_unique<CollisionQuery>(certifier.world().make_query(std::move(links), std::move(pairs)));

@@ -419,23 +419,11 @@ class Planner {
     bool unmoved_any = false, moved_any = false;
   };
   QuerySplit split_by_dofs(const CollisionQuery& query, const std::vector<int>& dofs) const {
-    // Per link, once: whether one of the DOFs moves it (a link takes part in many pairs).
-    std::vector<char> moved_link(figure_.links().size(), 0);
-    for (size_t l = 0; l < moved_link.size(); ++l)
-      for (int d : dofs)
-        if (bound_.coefficients()(static_cast<Eigen::Index>(l), d) > 0) {
-          moved_link[l] = 1;
-          break;
-        }
-    auto moved = [&](int l) { return moved_link[l] != 0; };
-    Eigen::VectorXd unit = Eigen::VectorXd::Zero(figure_.dof_count());
-    for (int d : dofs) unit[d] = 1.0;
-    LinkMargins relative;
-    bound_.link_margins(unit, relative);
+    const LinkMargins by_dofs = bound_.moved_by(dofs);
     std::vector<int> unmoved_links, moved_links;
     std::vector<std::pair<int, int>> unmoved_pairs, moved_pairs;
-    for (int l : query.environment_links()) (moved(l) ? moved_links : unmoved_links).push_back(l);
-    for (auto [a, b] : query.self_pairs()) (relative.pair_m(a, b) > 0 ? moved_pairs : unmoved_pairs).emplace_back(a, b);
+    for (int l : query.environment_links()) (by_dofs.any_m[l] > 0 ? moved_links : unmoved_links).push_back(l);
+    for (auto [a, b] : query.self_pairs()) (by_dofs.pair_m(a, b) > 0 ? moved_pairs : unmoved_pairs).emplace_back(a, b);
     QuerySplit out;
     out.unmoved_any = !unmoved_links.empty() || !unmoved_pairs.empty();
     out.moved_any = !moved_links.empty() || !moved_pairs.empty();
