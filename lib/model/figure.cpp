@@ -15,6 +15,7 @@ Figure::Figure(std::string name, std::vector<Link> links, std::vector<Body> bodi
   id_ = ++assembled;
   for (size_t j = 0; j < joints_.size(); ++j) {
     Joint& J = joints_[j];
+    J.turns_frame = J.X_PJ.linear() != Eigen::Matrix3d::Identity();
     if (J.type == JointType::fixed || J.mimic_leader >= 0) continue;
     J.dof = static_cast<int>(dof_joint_.size());
     dof_joint_.push_back(static_cast<int>(j));

@@ -23,6 +23,7 @@ struct Joint {
   int parent_body = -1;           ///< -1: the world
   int child_body = -1;
   Pose X_PJ = Pose::Identity();   ///< joint frame in the parent body's frame (at q = 0)
+  bool turns_frame = true;        ///< X_PJ's rotation is not exactly the identity (set by Figure)
   Vec3 axis = Vec3::UnitZ();      ///< unit axis in the joint frame
   double lower = 0.0, upper = 0.0;  ///< limits (rad or m); continuous: [-pi, pi] unless the URDF says more
   int dof = -1;                   ///< index in the configuration vector; -1 for mimic joints

@@ -82,7 +82,8 @@ void forward_kinematics(const Figure& figure, const Eigen::VectorXd& q, FigureSt
     Vec3 p_WJ;
     if (J.parent_body >= 0) {
       const Pose& X_WP = state.X_WB[J.parent_body];
-      R_WJ.noalias() = X_WP.linear() * J.X_PJ.linear();
+      if (J.turns_frame) R_WJ.noalias() = X_WP.linear() * J.X_PJ.linear();
+      else R_WJ = X_WP.linear();  // most URDF joints: no multiplication
       p_WJ.noalias() = X_WP.linear() * J.X_PJ.translation();
       p_WJ += X_WP.translation();
     } else {
