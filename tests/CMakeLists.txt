@@ -14,7 +14,7 @@ function(anthroplan_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-anthroplan_test(test_core SOURCES core/test_parallel.cpp core/test_zeroed_array.cpp core/test_trig.cpp core/test_pose.cpp LIBS anthroplan_core Threads::Threads)
+anthroplan_test(test_core SOURCES core/test_parallel.cpp core/test_zeroed_array.cpp core/test_trig.cpp core/test_pose.cpp core/test_once.cpp LIBS anthroplan_core Threads::Threads)
 anthroplan_test(test_geometry SOURCES geometry/test_shape.cpp geometry/test_mesh_io.cpp geometry/test_exact_geometry.cpp
   LIBS anthroplan_geometry)
 anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.cpp LIBS anthroplan_model)

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/once.h"
 
 namespace anthroplan {
 
@@ -166,7 +167,7 @@ struct EnvironmentGeometry::Field {
   double h = 0, inv_h = 0;
   int n[3] = {0, 0, 0};
   int nb[3] = {0, 0, 0};
-  std::unique_ptr<std::once_flag[]> once;
+  std::unique_ptr<OnceFlag[]> once;  // per brick (core/once.h: no system call per brick)
   std::unique_ptr<std::unique_ptr<BrickPieces>[]> pieces;  // per brick not saturated
   std::unique_ptr<std::atomic<int16_t*>[]> bricks;  // published once set up (release/acquire)
   std::unique_ptr<int16_t[]> saturated_free, saturated_inside;  // the values of a saturated brick, per sign
@@ -539,7 +540,7 @@ void EnvironmentGeometry::build_field() const {
         f->nb[k] = (f->n[k] + Field::kBrick - 1) / Field::kBrick;
         bricks *= f->nb[k];
       }
-      f->once = std::make_unique<std::once_flag[]>(bricks);
+      f->once = std::make_unique<OnceFlag[]>(bricks);
       f->pieces = std::make_unique<std::unique_ptr<Field::BrickPieces>[]>(bricks);
       f->bricks = std::make_unique<std::atomic<int16_t*>[]>(bricks);
       for (size_t b = 0; b < bricks; ++b) f->bricks[b].store(nullptr, std::memory_order_relaxed);
@@ -570,7 +571,7 @@ void EnvironmentGeometry::build_field() const {
 int16_t* EnvironmentGeometry::set_up_brick(size_t b, int x, int y, int z) const {
   Field& f = *field_;
   constexpr int B = Field::kBrick;
-  std::call_once(f.once[b], [&] {
+  f.once[b].call([&] {
     const int x0 = x / B * B, y0 = y / B * B, z0 = z / B * B;
     // A brick with no surface within cap of any of its nodes saturates whole: one query at its centre, out to
     // cap plus the nodes' farthest distance from it, decides (the value each node's own query would give).
