@@ -918,16 +918,38 @@ double CollisionWorld::sphere_lower_bound(const FigureState& state, int link) co
 
 DistanceBound CollisionWorld::clearance(const FigureState& state, const CollisionQuery& query, double tolerance_m,
                                         int budget, int* nearest_link) const {
-  // Links in order of their cheap sphere bound; a link whose bound is above the best upper bound so far
-  // cannot be the nearest, and the lower bounds of those refined already bound the minimum.
-  std::vector<std::pair<double, int>> order;
-  for (int l : query.env_links_)
-    if (!links_[l].empty()) order.emplace_back(sphere_lower_bound(state, l), l);
-  std::sort(order.begin(), order.end());
+  // Links in order of their sphere bound (then index); a link whose bound is above the best upper bound so far
+  // cannot be the nearest, and the lower bounds of those refined already bound the minimum. The sphere bounds
+  // (an exact distance query per sphere) are computed as the links come up: each link waits keyed by the
+  // distance field's lower bound of its spheres (no greater than the sphere bound), and its sphere bound is
+  // computed when that key comes first, then it waits again keyed by it. So the links come out in the same
+  // order as if every bound had been computed first, and the links past the break are never computed.
+  struct Waiting {
+    double key;
+    bool exact;  // key is the sphere bound (at equal keys, field keys come out first: they may still drop)
+    int link;
+    bool operator>(const Waiting& o) const { return std::tie(key, exact, link) > std::tie(o.key, o.exact, o.link); }
+  };
+  std::priority_queue<Waiting, std::vector<Waiting>, std::greater<Waiting>> waiting;
+  for (int l : query.env_links_) {
+    if (links_[l].empty()) continue;
+    const Pose& X_WB = state.X_WB[figure_.links()[l].body];
+    double key = kInf;
+    for (const Sphere& s : links_[l].cover_B.spheres)
+      key = std::min(key, env_->distance_lower_bound(transform_point(X_WB, s.center)) - s.radius);
+    waiting.push({key, false, l});
+  }
   DistanceBound out{kInf, kInf};
   if (nearest_link) *nearest_link = -1;
-  for (const auto& [bound, l] : order) {
-    if (bound >= out.upper_m) break;
+  while (!waiting.empty()) {
+    const Waiting next = waiting.top();
+    waiting.pop();
+    const int l = next.link;
+    if (!next.exact) {
+      waiting.push({sphere_lower_bound(state, l), true, l});
+      continue;
+    }
+    if (next.key >= out.upper_m) break;
     const DistanceBound b = link_clearance(state, l, tolerance_m, budget);
     if (b.upper_m < out.upper_m) {
       if (nearest_link) *nearest_link = l;
