@@ -57,12 +57,17 @@ bool box_face_separates(const std::vector<Vec3>& points_B, const Pose& X_WB, con
 }
 
 /// True when some of the points (frame B, placed in the field's frame F by X_FB) lies deeper inside the field's
-/// solids than depth_m, by the field's upper bound of the signed distance (with depth 0: inside them).
+/// solids than depth_m(point_B), by the field's upper bound of the signed distance (with depth 0: inside them).
+template <class Depth>
 bool some_point_deeper(const EnvironmentGeometry& field, const Pose& X_FB, const std::vector<Vec3>& points_B,
-                       double depth_m) {
+                       Depth depth_m) {
   for (const Vec3& p : points_B)
-    if (field.distance_upper_bound(transform_point(X_FB, p)) + depth_m < 0) return true;
+    if (field.distance_upper_bound(transform_point(X_FB, p)) + depth_m(p) < 0) return true;
   return false;
+}
+
+bool some_point_inside(const EnvironmentGeometry& field, const Pose& X_FB, const std::vector<Vec3>& points_B) {
+  return some_point_deeper(field, X_FB, points_B, [](const Vec3&) { return 0.0; });
 }
 
 /// Marks a child sphere in cover_clear_indexed's calls: it has no index of its own.
@@ -618,7 +623,7 @@ HullRelation CollisionWorld::link_pair_hull_relation(const FigureState& state, i
 
 bool CollisionWorld::link_env_certain(const FigureState& state, int link) const {
   if (link_has_allowed_obstacle_[link]) return false;  // the field holds every obstacle
-  return some_point_deeper(*env_, state.X_WB[figure_.links()[link].body], links_[link].probes_B, 0.0);
+  return some_point_inside(*env_, state.X_WB[figure_.links()[link].body], links_[link].probes_B);
 }
 
 bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int link) const {
@@ -643,7 +648,7 @@ bool CollisionWorld::link_holds_obstacle_point(const FigureState& state, int lin
 
 bool CollisionWorld::link_pair_certain(const FigureState& state, int a, int b) const {
   const Pose X_BA = relative_pose(state.X_WB[figure_.links()[b].body], state.X_WB[figure_.links()[a].body]);
-  return some_point_deeper(link_field(b), X_BA, links_[a].probes_B, 0.0);
+  return some_point_inside(link_field(b), X_BA, links_[a].probes_B);
 }
 
 bool CollisionWorld::body_env_hits(const FigureState& state, const CollisionQuery::BodyCheck& bc, bool fallback) const {
@@ -1028,27 +1033,32 @@ bool CollisionWorld::collides_throughout(const FigureState& state, const Collisi
                                          const LinkMargins& margins) const {
   count_check();
   // The probes lie within the link's bound: where the field's lower bound at its centre, less its radius, is
-  // not below -m, no probe lies deeper than m (one look-up instead of one per probe).
+  // not below -m, no probe lies deeper than m (one look-up instead of one per probe). Each probe must lie
+  // deeper than its own motion, at least the motion of the body's origin (point_m at reach 0).
   for (const CollisionQuery::BodyCheck& bc : query.env_bodies_) {
     const Pose& X_WB = state.X_WB[bc.body];
     for (int l : bc.links) {
       const LinkGeometry& g = links_[l];
       if (link_has_allowed_obstacle_[l]) continue;  // the field holds every obstacle
-      const double m = margins.any_m[l];
+      const double m = margins.point_m(l, 0.0);
       if (env_->distance_lower_bound(transform_point(X_WB, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
-      if (some_point_deeper(*env_, X_WB, g.deep_probes_B, m)) return true;
+      // Each point deeper than its own motion (points near the body's origin move less).
+      if (some_point_deeper(*env_, X_WB, g.deep_probes_B, [&](const Vec3& p) { return margins.point_m(l, p.norm()); }))
+        return true;
     }
   }
   for (auto [a, b] : query.self_pairs_) {
     if (links_[a].empty() || links_[b].empty() || bounds_apart(state, a, b)) continue;
-    const double m = margins.pair_m(a, b);
     for (int k = 0; k < 2; ++k) {  // a's points in b, then b's in a
       const int inner = k == 0 ? a : b, outer = k == 0 ? b : a;
+      const double m = margins.pair_point_m(inner, outer, 0.0);
       const LinkGeometry& g = links_[inner];
       const Pose X_OI = relative_pose(state.X_WB[figure_.links()[outer].body], state.X_WB[figure_.links()[inner].body]);
       const EnvironmentGeometry& field = link_field(outer);
       if (field.distance_lower_bound(transform_point(X_OI, g.bound_B.center)) - g.bound_B.radius + m >= 0) continue;
-      if (some_point_deeper(field, X_OI, g.deep_probes_B, m)) return true;
+      if (some_point_deeper(field, X_OI, g.deep_probes_B,
+                            [&](const Vec3& p) { return margins.pair_point_m(inner, outer, p.norm()); }))
+        return true;
     }
   }
   return false;
@@ -1069,9 +1079,10 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     }
     const Pose& X_WB = state.X_WB[figure_.links()[l].body];
     if (env_->clear_of(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + m)) continue;
+    // Each sphere grown by how far the link's points in it may move (points near the body's origin move less).
     const bool spheres_clear = cover_clear(g.cover_B, [&](const Sphere& s) {
       const Vec3 c = transform_point(X_WB, s.center);
-      const double r = s.radius + m;
+      const double r = s.radius + margins.point_m(l, s.center.norm() + s.radius);
       return env_->clear_of(c, r) || env_->ball_free(c, r);
     });
     if (spheres_clear) continue;
@@ -1106,9 +1117,10 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     const LinkGeometry& small_g = a_small ? ga : gb;
     const Pose X_LS = relative_pose(a_small ? X_WBb : X_WA, a_small ? X_WA : X_WBb);
     const EnvironmentGeometry& field = link_field(a_small ? b : a);
+    const int small = a_small ? a : b, large = a_small ? b : a;
     const bool clear = cover_clear(small_g.cover_B, [&](const Sphere& s) {
       const Vec3 c = transform_point(X_LS, s.center);
-      const double r = s.radius + m;
+      const double r = s.radius + margins.pair_point_m(small, large, s.center.norm() + s.radius);
       return field.clear_of(c, r) || field.ball_free(c, r);
     });
     if (!clear) return false;

@@ -84,23 +84,45 @@ struct Contact {
 };
 
 /// How far each link (by index) may move: at most any_m in any direction, and at most vertical_m along the
-/// world's z axis (vertical_m <= any_m). Metres.
+/// world's vertical (vertical_m <= any_m). Metres.
 struct LinkMargins {
   std::vector<double> any_m, vertical_m;
   /// How far the points of links a and b may move relative to each other (m): the joints above both move
   /// them alike, so only the joints below their common ancestor count. At most any_m[a] + any_m[b].
   double pair_m(int a, int b) const {
     if (!chain_offset) return any_m[a] + any_m[b];
-    const size_t shared = (*chain_shared)[static_cast<size_t>(a) * any_m.size() + static_cast<size_t>(b)];
+    const size_t shared = shared_terms(a, b);
     return std::min(any_m[a] + any_m[b],
                     below_m[(*chain_offset)[a] + shared] + below_m[(*chain_offset)[b] + shared]);
   }
+  /// How far the points of link `link` within `reach_m` of its body's origin (body frame) may move: the
+  /// motion bound's terms with that reach in place of the link's whole (MotionBound). At most any_m[link].
+  double point_m(int link, double reach_m) const {
+    if (!chain_offset) return any_m[link];
+    const size_t k = (*chain_offset)[link];
+    return std::min(any_m[link], below_turn[k] * reach_m + below_shift_m[k]);
+  }
+  /// pair_m for the points of link a within `reach_m` of its body's origin against every point of link b.
+  double pair_point_m(int a, int b, double reach_m) const {
+    if (!chain_offset) return any_m[a] + any_m[b];
+    const size_t shared = shared_terms(a, b);
+    const size_t ka = (*chain_offset)[a] + shared;
+    return std::min({pair_m(a, b), point_m(a, reach_m) + any_m[b],
+                     below_turn[ka] * reach_m + below_shift_m[ka] + below_m[(*chain_offset)[b] + shared]});
+  }
   /// Set by MotionBound::link_margins: per link, over the moving joints of its chain (root first), the motion
-  /// its joints from the k-th on give it, at below_m[chain_offset[link] + k]; and per link pair (a * links +
-  /// b) how many leading joints of their chains they share. Without them pair_m is any_m[a] + any_m[b].
-  std::vector<double> below_m;
+  /// its joints from the k-th on give it, at below_m[chain_offset[link] + k]; that bound for points within a
+  /// reach r of the body's origin is below_turn[...] * r + below_shift_m[...] (the joints' turns, rad, and what
+  /// the chain's lengths and prismatic joints add, m). And per link pair (a * links + b) how many leading
+  /// joints of their chains they share. Without them pair_m is any_m[a] + any_m[b], point_m any_m.
+  std::vector<double> below_m, below_turn, below_shift_m;
   const std::vector<size_t>* chain_offset = nullptr;
   const std::vector<uint8_t>* chain_shared = nullptr;
+
+ private:
+  size_t shared_terms(int a, int b) const {
+    return (*chain_shared)[static_cast<size_t>(a) * any_m.size() + static_cast<size_t>(b)];
+  }
 };
 
 /// An interval (m) that holds the exact distance.

@@ -55,7 +55,8 @@ MotionBound::MotionBound(const CollisionWorld& world) {
     const Sphere& bound_B = world.link_bound(static_cast<int>(l));
     // Body frames are joint frames after their joint's motion: a revolute joint's origin is its child
     // body's origin; a prismatic joint's origin is up to its travel away from it.
-    double reach = bound_B.center.norm() + bound_B.radius;
+    const double link_reach = bound_B.center.norm() + bound_B.radius;
+    double reach = link_reach;
     for (int body = figure.links()[l].body; body >= 0;) {
       const int j = bodies[body].parent_joint;
       if (j < 0) break;
@@ -69,10 +70,11 @@ MotionBound::MotionBound(const CollisionWorld& world) {
       }
       const int dof = joints[leader].dof;
       if (dof >= 0 && J.type != JointType::fixed) {
-        const double c = scale * (J.type == JointType::prismatic ? 1.0 : reach);
+        const bool prismatic = J.type == JointType::prismatic;
+        const double c = scale * (prismatic ? 1.0 : reach);
         c_(static_cast<Eigen::Index>(l), dof) += c;
         if (!horizontal[j]) cz_(static_cast<Eigen::Index>(l), dof) += c;
-        chain_.push_back({j, dof, c});
+        chain_.push_back({j, dof, c, prismatic ? 0.0 : scale, prismatic ? scale : scale * (reach - link_reach)});
       }
       // Up to the parent body's origin (the parent's joint origin, within that joint's travel).
       reach += J.X_PJ.translation().norm();
@@ -105,14 +107,22 @@ void MotionBound::link_margins(const Eigen::VectorXd& abs_dq, LinkMargins& margi
   // Suffix sums of each chain's terms, deepest joint first (sums of non-negative terms: no cancellation).
   const size_t links = below_offset_.size();
   margins.below_m.resize(chain_.size() + links);
+  margins.below_turn.resize(chain_.size() + links);
+  margins.below_shift_m.resize(chain_.size() + links);
   for (size_t l = 0; l < links; ++l) {
-    double below = 0.0;
+    double below = 0.0, turn = 0.0, shift = 0.0;
     const size_t n = chain_offset_[l + 1] - chain_offset_[l];
-    margins.below_m[below_offset_[l] + n] = 0.0;
+    const size_t at = below_offset_[l];
+    margins.below_m[at + n] = margins.below_turn[at + n] = margins.below_shift_m[at + n] = 0.0;
     for (size_t k = n; k-- > 0;) {
       const ChainTerm& t = chain_[chain_offset_[l] + k];
-      below += t.c * abs_dq[t.dof];
-      margins.below_m[below_offset_[l] + k] = below;
+      const double dq = abs_dq[t.dof];
+      below += t.c * dq;
+      turn += t.turn * dq;
+      shift += t.shift * dq;
+      margins.below_m[at + k] = below;
+      margins.below_turn[at + k] = turn;
+      margins.below_shift_m[at + k] = shift;
     }
   }
   margins.chain_offset = &below_offset_;

@@ -39,9 +39,13 @@ class MotionBound {
   /// Per link, its moving joints' terms of c_ (the DOF and the coefficient), root first, concatenated:
   /// link l's from chain_offset_[l] to chain_offset_[l + 1]. chain_shared_[a * links + b]: how many leading
   /// terms links a and b share (the joints above both).
+  /// c = turn * reach + shift, reach the link's (its bound's farthest point from the body's origin): a
+  /// revolute joint's turn is its scale (1, or a mimic's |multiplier|) and its shift the scale times the chain's
+  /// lengths (and prismatic travel) between the body and the joint; a prismatic joint's turn is 0, its shift
+  /// its scale.
   struct ChainTerm {
     int joint, dof;
-    double c;
+    double c, turn, shift;
   };
   std::vector<ChainTerm> chain_;
   std::vector<size_t> chain_offset_;  ///< links + 1 entries

@@ -23,6 +23,15 @@ std::vector<Vec3> link_points(const Figure& f, const FigureState& s, int link) {
   return out;
 }
 
+/// The same vertices' distances from the origin of the link's body frame (as LinkMargins::point_m takes them).
+std::vector<double> link_point_reaches(const Figure& f, int link) {
+  std::vector<double> out;
+  const Link& L = f.links()[link];
+  for (const PlacedShape& ps : L.collision)
+    for (const Vec3& v : circumscribing_polyhedron(ps.shape).vertices) out.push_back((L.X_BL * (ps.X_FS * v)).norm());
+  return out;
+}
+
 std::shared_ptr<const Figure> our_figure(const std::string& name, BaseSpec::Type base) {
   FigureSource fs;
   fs.urdf_path = test::kData + "/figures/" + name + ".urdf";
@@ -40,7 +49,9 @@ int expect_no_point_outruns_its_margin(const std::shared_ptr<const Figure>& figu
   Rng rng(seed);
   FigureState sa, ss;
   LinkMargins margins;
-  int checked = 0;
+  int checked = 0, tighter = 0;
+  std::vector<std::vector<double>> reach(figure->links().size());
+  for (size_t l = 0; l < reach.size(); ++l) reach[l] = link_point_reaches(*figure, static_cast<int>(l));
   for (int trial = 0; trial < trials; ++trial) {
     const Eigen::VectorXd a = figure->random_configuration(rng);
     Eigen::VectorXd b = figure->random_configuration(rng);
@@ -56,11 +67,17 @@ int expect_no_point_outruns_its_margin(const std::shared_ptr<const Figure>& figu
         for (size_t v = 0; v < pa.size(); ++v, ++checked) {
           EXPECT_LE((ps[v] - pa[v]).norm(), margins.any_m[l] + 1e-12) << figure->links()[l].name;
           EXPECT_LE(std::abs(ps[v].z() - pa[v].z()), margins.vertical_m[l] + 1e-12) << figure->links()[l].name;
+          // Each vertex within its own reach's bound, which is never looser than the link's.
+          const double own = margins.point_m(static_cast<int>(l), reach[l][v]);
+          EXPECT_LE(own, margins.any_m[l]);
+          EXPECT_LE((ps[v] - pa[v]).norm(), own + 1e-12) << figure->links()[l].name << " vertex " << v;
+          tighter += k == 1 && own < margins.any_m[l] - 1e-9;
           if (::testing::Test::HasFailure()) return checked;
         }
       }
     }
   }
+  EXPECT_GT(tighter, checked / 100) << "the vertices near their body's origin get a smaller bound";
   return checked;
 }
 
@@ -121,8 +138,10 @@ TEST(MotionBound, NoPairOfPointsOnTwoLinksComesNearerThanTheirPairMarginAllows) 
       b = a + (trial % 2 ? 0.05 : 1.0) * (b - a);
       bound.link_margins((b - a).cwiseAbs(), margins);
       forward_kinematics(*figure, a, sa);
-      std::vector<std::vector<Vec3>> pa(links);
+        std::vector<std::vector<Vec3>> pa(links);
       for (int l = 0; l < links; ++l) pa[l] = link_points(*figure, sa, l);
+      std::vector<std::vector<double>> reach(links);
+      for (int l = 0; l < links; ++l) reach[l] = link_point_reaches(*figure, l);
       for (int k = 1; k <= 4; ++k) {
         forward_kinematics(*figure, a + (b - a) * (k / 4.0), ss);
         for (int la = 0; la < links; ++la) {
@@ -135,9 +154,16 @@ TEST(MotionBound, NoPairOfPointsOnTwoLinksComesNearerThanTheirPairMarginAllows) 
             const auto pb_s = link_points(*figure, ss, lb);
             // A few vertices of each: every pair of them keeps its distance within m.
             for (size_t u = 0; u < pa[la].size(); u += 1 + pa[la].size() / 4)
-              for (size_t v = 0; v < pa[lb].size(); v += 1 + pa[lb].size() / 4, ++checked)
-                ASSERT_LE(std::abs((pa_s[u] - pb_s[v]).norm() - (pa[la][u] - pa[lb][v]).norm()), m + 1e-12)
-                    << figure->links()[la].name << " - " << figure->links()[lb].name;
+              for (size_t v = 0; v < pa[lb].size(); v += 1 + pa[lb].size() / 4, ++checked) {
+                const double change = std::abs((pa_s[u] - pb_s[v]).norm() - (pa[la][u] - pa[lb][v]).norm());
+                ASSERT_LE(change, m + 1e-12) << figure->links()[la].name << " - " << figure->links()[lb].name;
+                // A vertex of one link against any point of the other: within the bound for the vertex's reach,
+                // taken from either side.
+                const double own_a = margins.pair_point_m(la, lb, reach[la][u]);
+                const double own_b = margins.pair_point_m(lb, la, reach[lb][v]);
+                ASSERT_LE(std::max(own_a, own_b), m);
+                ASSERT_LE(change, std::min(own_a, own_b) + 1e-12) << figure->links()[la].name << " - " << figure->links()[lb].name;
+              }
           }
         }
       }
