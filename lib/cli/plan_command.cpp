@@ -52,7 +52,7 @@ const char* kHelp =
     "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints;\n"
     "                             ompl: OMPL's PathSimplifier (the baseline)\n"
     "  --smoothing-algorithm A    gradient (default: CCSAQ, analytic gradients) or derivative_free (COBYLA)\n"
-    "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.02)\n"
+    "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.01)\n"
     "  --certify-step X           certification step, rad (default 0.01)\n"
     "  --threads N                threads for eager classification (default 0: all cores)\n"
     "  --time-limit S             seconds (default 60)\n"

@@ -104,6 +104,18 @@ constexpr double kCcsaDualTolerance = 1e-8;
 
 /// Each constraint's tolerance (m): a shortfall this small counts as met.
 constexpr double kConstraintTolerance = 1e-5;
+/// Dips between constraint points: looked for at fractions 1/kDipSamples of each segment, at most kDipRounds
+/// times, each round's optimization allowed 1/kDipRoundShare of the first's evaluations, and only in a result
+/// whose constraints fall short by kDipFeasible_m at most. (On the shipped problems at a 1 cm safety distance:
+/// two_apertures 9.35 to 9.07 rad and from 5.2 to 10 mm, human48_two_apertures 3.94 to 3.44 rad and from 7.6 to
+/// 12 mm, box_reach 4.86 to 4.55 rad. Generated human_aperture, whose hands stay 6-8 mm short of the
+/// requirement, took four times as long with more points and did not come farther.)
+constexpr int kDipSamples = 8;
+constexpr int kDipRounds = 2;
+constexpr int kDipRoundShare = 4;
+constexpr double kDipFeasible_m = 1e-3;
+/// A dip shallower than this is left (path clearances are measured to 0.5 mm: metrics/path_metrics.h).
+constexpr double kDipDepth_m = 5e-4;
 /// The straight start's penalty phase: the weight of a squared shortfall (per m^2, against an objective of
 /// squared steps in rad^2), and the margin (m) it keeps beyond the required clearance.
 constexpr double kPenaltyWeight = 1e4;
@@ -133,17 +145,17 @@ void bound_ccsa(nlopt::opt& opt) {
   opt.set_param("dual_ftol_rel", kCcsaDualTolerance);
 }
 
-/// Runs the NLopt stage on `p` from x (within lo..hi), leaving in x the best point found (the start when NLopt
-/// failed); returns NLopt's result name ("failure" when it threw).
-std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, const std::vector<double>& lo,
-                               const std::vector<double>& hi, std::vector<double>& x) {
+/// One NLopt run on `p` from x (within lo..hi) of at most `evaluations`, leaving in x the best point found (the
+/// start when NLopt failed); returns NLopt's result name ("failure" when it threw).
+std::string optimize_once(WaypointProblem& p, const SmoothingSettings& s, const std::vector<double>& lo,
+                          const std::vector<double>& hi, std::vector<double>& x, int evaluations) {
   nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA,
                  static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_min_objective(objective_callback, &p);
   opt.add_inequality_mconstraint(constraint_callback, &p, std::vector<double>(p.constraints(), kConstraintTolerance));
-  opt.set_maxeval(s.max_evaluations);
+  opt.set_maxeval(evaluations);
   opt.set_xtol_rel(1e-5);
   opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
   if (s.algorithm == SmoothingSettings::Algorithm::gradient) bound_ccsa(opt);
@@ -158,6 +170,55 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
     x = start;  // keep the input waypoints
     return "failure";
   }
+}
+
+/// The points between the constraint points where the path of x dips below what `p` requires: per segment the
+/// worst of kDipSamples - 1 evenly spaced fractions (but the midpoint and the extra points already there), when
+/// short by more than kDipDepth_m.
+std::vector<std::pair<int, double>> dips(const WaypointProblem& p, const std::vector<double>& x) {
+  std::vector<std::pair<int, double>> out;
+  const int m = static_cast<int>(p.P.size());
+  for (int k = 0; k + 1 < m; ++k) {
+    const Eigen::VectorXd a = p.waypoint(x.data(), k), b = p.waypoint(x.data(), k + 1);
+    double worst = kDipDepth_m;
+    double at = -1;
+    for (int j = 1; j < kDipSamples; ++j) {
+      const double u = static_cast<double>(j) / kDipSamples;
+      if (2 * j == kDipSamples) continue;  // the midpoint is a constraint point
+      bool taken = false;
+      for (const auto& [ek, eu] : p.extra) taken = taken || (ek == k && eu == u);
+      if (taken) continue;
+      const double shortfall = p.shortfall_at((1 - u) * a + u * b);
+      if (shortfall > worst) {
+        worst = shortfall;
+        at = u;
+      }
+    }
+    if (at > 0) out.emplace_back(k, at);
+  }
+  return out;
+}
+
+/// The NLopt stage on `p` from x (within lo..hi), leaving in x the best point found (the start when NLopt
+/// failed); returns NLopt's result name ("failure" when it threw). The constraints hold at the waypoints and
+/// the segments' midpoints; where the result dips below the requirement between them, the dips become
+/// constraint points too and the optimization goes on from where it ended (a few rounds, with fewer
+/// evaluations each).
+std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, const std::vector<double>& lo,
+                               const std::vector<double>& hi, std::vector<double>& x) {
+  std::string result = optimize_once(p, s, lo, hi, x, s.max_evaluations);
+  for (int round = 0; round < kDipRounds && result != "failure"; ++round) {
+    // Only a result that (nearly) meets every constraint is refined: where the requirement cannot be met at
+    // the constraint points (a hand through a narrow aperture), more of them cost time and do not help.
+    std::vector<double> shortfall(p.constraints());
+    p.constraint_values(x.data(), shortfall.data(), nullptr);
+    if (*std::max_element(shortfall.begin(), shortfall.end()) > kDipFeasible_m) break;
+    const std::vector<std::pair<int, double>> found = dips(p, x);
+    if (found.empty()) break;
+    p.extra.insert(p.extra.end(), found.begin(), found.end());
+    result = optimize_once(p, s, lo, hi, x, std::max(1, s.max_evaluations / kDipRoundShare));
+  }
+  return result;
 }
 
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {

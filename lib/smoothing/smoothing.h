@@ -19,7 +19,7 @@ struct SmoothingSettings {
   /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or where the
   /// input came nearer, the least clearance of the input's start and goal (measured by sphere covers: lower
   /// bounds; see smooth_trajectory for what happens where that cannot be met).
-  double safety_distance_m = 0.02;
+  double safety_distance_m = 0.01;
   int shortcut_tries = 300;
   /// Partial shortcuts (one joint at a time, path_certificate.h) on the shortcut path split into about
   /// `partial_points` pieces, each over at most `partial_window` of them; 0 tries: none.

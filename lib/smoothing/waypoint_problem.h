@@ -1,7 +1,8 @@
 #pragma once
 /// The optimization problem of the NLopt stage (smoothing.h), exposed for its tests: the interior waypoints of
 /// a trajectory in its active DOFs, an objective of squared second differences plus squared steps, and one
-/// clearance constraint per waypoint and per segment midpoint. Gradients are analytic.
+/// clearance constraint per waypoint, per segment midpoint and per extra point on a segment (where the path
+/// was found to dip between those). Gradients are analytic.
 #include <Eigen/Core>
 #include <algorithm>
 #include <initializer_list>
@@ -20,11 +21,13 @@ struct WaypointProblem {
   std::vector<int> active;           // DOF indices optimized
   std::vector<double> required;      // clearance required of each moving link, everywhere
   double cutoff = 0.1;               // clearances are exact below this
+  /// More constraint points: (k, u) is the point a fraction u (0 < u < 1) of the way along segment k.
+  std::vector<std::pair<int, double>> extra;
   int evaluations = 0;
 
   int interior() const { return static_cast<int>(P.size()) - 2; }
   int vars() const { return interior() * static_cast<int>(active.size()); }
-  int points() const { return interior() + static_cast<int>(P.size()) - 1; }
+  int points() const { return interior() + static_cast<int>(P.size()) - 1 + static_cast<int>(extra.size()); }
   int constraints() const { return points(); }
 
   /// Waypoint k (0..P.size()-1) with the variables x written into the active DOFs of interior ones.
@@ -96,8 +99,19 @@ struct WaypointProblem {
     return out;
   }
 
-  /// Constraint i, one per point (the interior waypoints, then the segments' midpoints): the largest
-  /// shortfall max_l (required[l] - clearance_l) <= 0, with the gradient of the link that attains it.
+  /// The largest shortfall max_l (required[l] - clearance_l) at q (m; -1 without links).
+  double shortfall_at(const Eigen::VectorXd& q) const {
+    FigureState state;
+    std::vector<DistanceBound> b;
+    bounds_at(q, state, b);
+    double worst = -1.0;
+    for (size_t l = 0; l < required.size(); ++l) worst = std::max(worst, required[l] - b[l].lower_m);
+    return worst;
+  }
+
+  /// Constraint i, one per point (the interior waypoints, then the segments' midpoints, then the extra
+  /// points): the largest shortfall max_l (required[l] - clearance_l) <= 0, with the gradient of the link that
+  /// attains it.
   void constraint_values(const double* x, double* result, double* grad) const {
     const int m = static_cast<int>(P.size()), A = static_cast<int>(active.size()), n = vars();
     const int L = static_cast<int>(required.size());
@@ -119,6 +133,8 @@ struct WaypointProblem {
     int point = 0;
     for (int k = 1; k + 1 < m; ++k) emit(point++, waypoint(x, k), {{k, 1.0}});
     for (int k = 0; k + 1 < m; ++k) emit(point++, 0.5 * (waypoint(x, k) + waypoint(x, k + 1)), {{k, 0.5}, {k + 1, 0.5}});
+    for (const auto& [k, u] : extra)
+      emit(point++, (1 - u) * waypoint(x, k) + u * waypoint(x, k + 1), {{k, 1 - u}, {k + 1, u}});
   }
 };
 

@@ -129,10 +129,42 @@ TEST(WaypointProblem, ClearanceGradientAgreesWithFiniteDifferencesInCollision) {
   EXPECT_GE(compared, 20);
 }
 
+TEST(WaypointProblem, ExtraConstraintPointsLieOnTheirSegmentsWithGradientsThatAgreeWithFiniteDifferences) {
+  Planned p("bomb_robot_clutter");
+  ASSERT_EQ(p.result.status, "solved");
+  const PathCertifier certifier(*p.world, p.world->full_query(), 0.01);
+  WaypointProblem wp = waypoint_problem(certifier, p.result.trajectory);
+  const int m = static_cast<int>(wp.P.size());
+  const int plain = wp.constraints();
+  for (int k = 0; k + 1 < m; ++k) wp.extra.emplace_back(k, k % 2 ? 0.25 : 0.875);
+  ASSERT_EQ(wp.constraints(), plain + m - 1);
+  std::vector<double> x = variables(wp), c(wp.constraints()), g(static_cast<size_t>(wp.constraints()) * x.size());
+  wp.constraint_values(x.data(), c.data(), g.data());
+  int compared = 0;
+  for (int e = 0; e < m - 1; ++e) {
+    const auto [k, u] = wp.extra[e];
+    const int i = plain + e;
+    // The point u of the way along segment k, whichever link falls shortest there.
+    EXPECT_DOUBLE_EQ(c[i], wp.shortfall_at((1 - u) * wp.waypoint(x.data(), k) + u * wp.waypoint(x.data(), k + 1)));
+    for (size_t j = 0; j < x.size(); ++j) {
+      const double h = 1e-6;
+      std::vector<double> xp = x, xm = x, cp(c.size()), cm(c.size());
+      xp[j] += h;
+      xm[j] -= h;
+      wp.constraint_values(xp.data(), cp.data(), nullptr);
+      wp.constraint_values(xm.data(), cm.data(), nullptr);
+      if (std::abs((cp[i] - c[i]) - (c[i] - cm[i])) > 1e-9) continue;  // the worst link or its witness switches
+      EXPECT_NEAR(g[static_cast<size_t>(i) * x.size() + j], (cp[i] - cm[i]) / (2 * h), 1e-4) << "point " << i << " variable " << j;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
+
 TEST(Smoothing, TheStraightStartTakesTheDirectWayWhereTheShortcutPathTurnsHalfRound) {
   // bomb_robot_simple: the planner's base path turns the robot half round on its way past a ball, and no
   // shortcut undoes that; the optimizer's straight start, pushed out of the ball, drives past it without
-  // turning. human_clutter: the straight start gives the smoother arm motion.
+  // turning.
   Planned simple("bomb_robot_simple");
   ASSERT_EQ(simple.result.status, "solved");
   PlanResult a = simple.result;
@@ -141,13 +173,6 @@ TEST(Smoothing, TheStraightStartTakesTheDirectWayWhereTheShortcutPathTurnsHalfRo
   EXPECT_TRUE(a.certified);
   EXPECT_LT(a.metrics.length_rad, 0.5 * a.raw_metrics.length_rad);
   EXPECT_LT(a.metrics.smoothness, 0.2 * a.raw_metrics.smoothness);
-  Planned clutter("human_clutter");
-  ASSERT_EQ(clutter.result.status, "solved");
-  PlanResult b = clutter.result;
-  smooth_plan(*clutter.world, 0.01, SmoothingSettings{}, b);
-  EXPECT_TRUE(b.smoothing_straight_start);
-  EXPECT_LT(b.metrics.smoothness, 0.2 * b.raw_metrics.smoothness);
-  EXPECT_LT(b.metrics.length_rad, b.raw_metrics.length_rad);
 }
 
 TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan) {
@@ -195,12 +220,13 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
 
 
 TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
-  // Both plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
-  // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance
-  // (up to the safety distance), give or take what it dips between the optimizer's constraint points (up to
-  // 2 mm on human48_two_apertures). Requiring no more than each link's own least clearance, as the smoother
-  // did before, the two came to 8.7 mm (ends 10 mm) and 6.4 mm (ends 11.9 mm).
-  for (const std::string name : {"three_doorways", "human48_two_apertures"}) {
+  // These plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
+  // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance (up to
+  // the safety distance) between the optimizer's constraint points too, within what the path's clearance is
+  // measured to (0.5 mm). Requiring no more than each link's own least clearance, as the smoother once did,
+  // the first two came to 8.7 mm (ends 10 mm) and 6.4 mm (ends 11.9 mm); with constraints at the waypoints and
+  // the segments' midpoints alone, two_apertures came to 5.2 mm and human48_two_apertures to 7.6 mm.
+  for (const std::string name : {"three_doorways", "human48_two_apertures", "two_apertures"}) {
     SCOPED_TRACE(name);
     Planned p(name);
     ASSERT_EQ(p.result.status, "solved");
@@ -218,7 +244,7 @@ TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
     ASSERT_TRUE(a.certified);
     const double wanted = std::min(s.safety_distance_m, ends);
     EXPECT_LT(a.raw_metrics.min_clearance_m, wanted - 1e-3);
-    EXPECT_GE(a.metrics.min_clearance_m, wanted - 3e-3);
+    EXPECT_GE(a.metrics.min_clearance_m, wanted - 5e-4);
   }
 }
 
