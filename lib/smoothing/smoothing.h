@@ -16,9 +16,12 @@ struct SmoothingSettings {
   /// NLopt: gradient-based (CCSAQ, of the MMA family, with analytic gradients) or derivative-free (COBYLA), for
   /// the ablation.
   enum class Algorithm { gradient, derivative_free } algorithm = Algorithm::gradient;
-  /// Every waypoint and segment midpoint keeps at least this clearance (m) from the environment, or where the
-  /// input came nearer, the least clearance of the input's start and goal (measured by sphere covers: lower
-  /// bounds; see smooth_trajectory for what happens where that cannot be met).
+  /// Every waypoint and segment midpoint (and every point between them where the path was found to dip)
+  /// keeps at least this clearance (m) from the environment, or where the input came nearer, the least
+  /// clearance of the input's start and goal (measured by sphere covers and face planes: lower bounds; see
+  /// smooth_trajectory for what happens where that cannot be met). 1 cm: at 2 cm, more than the shipped
+  /// problems' starts and goals keep, links the input kept farther had to stay farther, and the paths came out
+  /// longer at the same least clearance (two_apertures 12.5 against 9.4 rad, box_reach 5.8 against 4.9).
   double safety_distance_m = 0.01;
   int shortcut_tries = 300;
   /// Partial shortcuts (one joint at a time, path_certificate.h) on the shortcut path split into about
