@@ -27,6 +27,7 @@ anthroplan_test(test_planner SOURCES planner/test_planner.cpp LIBS anthroplan_io
 anthroplan_test(test_cli SOURCES cli/test_check.cpp LIBS anthroplan_core)
 add_dependencies(test_cli anthroplan)
 anthroplan_test(test_smoothing SOURCES smoothing/test_smoothing.cpp LIBS anthroplan_smoothing)
+anthroplan_test(test_metrics SOURCES metrics/test_path_metrics.cpp LIBS anthroplan_metrics anthroplan_scene)
 anthroplan_test(test_io SOURCES io/test_render.cpp LIBS anthroplan_io)
 # export and render end to end; the .glb read back by an independent reader (Python, the glTF spec).
 add_test(NAME IO.ExportAndRenderEndToEnd

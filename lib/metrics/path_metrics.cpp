@@ -56,6 +56,20 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
     clearance[i] = world.clearance(posed, world.full_query(), kClearanceTolerance_m, kClearanceBudget).lower_m;
     for (size_t e = 0; e < effectors.size(); ++e) effector_at[i][e] = link_pose(f, posed, effectors[e]).translation();
   });
+  // The least clearance to a finer width: every point whose lower bound lies within the coarse width of the
+  // least one may hold it (and its exact value lies below that least bound plus the width).
+  const double coarse_min = n ? *std::min_element(clearance.begin(), clearance.end()) : 0.0;
+  std::vector<int> near_min;
+  for (int i = 0; i < n; ++i)
+    if (clearance[i] < coarse_min + kClearanceTolerance_m) near_min.push_back(i);
+  std::vector<double> fine(near_min.size());
+  parallel_for(near_min.size(), [&](size_t k) {
+    FigureState posed;
+    forward_kinematics(f, trajectory[near_min[k]], posed);
+    fine[k] = world.clearance(posed, world.full_query(), kMinClearanceTolerance_m, kMinClearanceBudget).lower_m;
+  });
+  std::vector<double> least = clearance;  // both are lower bounds: the larger counts
+  for (size_t k = 0; k < near_min.size(); ++k) least[near_min[k]] = std::max(least[near_min[k]], fine[k]);
   double clearance_sum = 0;
   m.min_clearance_m = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i) {
@@ -64,9 +78,8 @@ PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::V
       if (i > 0) m.end_effector_length_m[e].second += (p - previous[e]).norm();
       previous[e] = p;
     }
-    const double c = clearance[i];
-    m.min_clearance_m = std::min(m.min_clearance_m, c);
-    clearance_sum += c;
+    m.min_clearance_m = std::min(m.min_clearance_m, least[i]);
+    clearance_sum += clearance[i];
   }
   m.length_rad = path_length(trajectory);
   m.mean_clearance_m = n ? clearance_sum / n : 0.0;

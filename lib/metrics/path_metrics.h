@@ -16,8 +16,8 @@ struct PathMetrics {
   /// have geometry, with their names. Measured at the trajectory's points.
   std::vector<std::pair<std::string, double>> end_effector_length_m;
   double min_clearance_m = 0.0;   ///< figure to environment, smallest over the points (a lower bound,
-                                  ///< within kClearanceTolerance_m of the exact value unless the budget ran out)
-  double mean_clearance_m = 0.0;  ///< mean over the points
+                                  ///< within kMinClearanceTolerance_m of the exact value unless the budget ran out)
+  double mean_clearance_m = 0.0;  ///< mean over the points (each within kClearanceTolerance_m)
   /// Sum of squared second (smoothness) and third (jerk) differences of the trajectory timed at the joint
   /// velocity limits and resampled at kUniformSamples equal time steps (rad^2).
   double smoothness = 0.0;
@@ -34,6 +34,10 @@ std::vector<double> timestamps_at_velocity_limits(const Figure& figure, const st
 /// The clearance metrics' interval width (m) and point-query budget per link (CollisionWorld::clearance).
 constexpr double kClearanceTolerance_m = 5e-4;
 constexpr int kClearanceBudget = 3000;
+/// The points that may hold the least clearance (within kClearanceTolerance_m of the least lower bound) are
+/// measured again to this width, with this budget: the minimum a path keeps is what targets are stated in.
+constexpr double kMinClearanceTolerance_m = 1e-5;
+constexpr int kMinClearanceBudget = 20000;
 
 /// Measures `trajectory` (at least one point). Clearance uses CollisionWorld::clearance at every point.
 PathMetrics measure_path(const CollisionWorld& world, const std::vector<Eigen::VectorXd>& trajectory);
