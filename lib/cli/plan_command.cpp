@@ -143,12 +143,20 @@ int plan_command(const std::vector<std::string>& args) {
       }
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
       else if (a == "--direct-first") settings.direct_first = on_off(a, value());
-      else if (a == "--backtracks") settings.backtrack_budget = option_int(a, value());
+      else if (a == "--backtracks") {
+        settings.backtrack_budget = option_int(a, value());
+        if (settings.backtrack_budget < 0) throw std::invalid_argument("--backtracks must be >= 0");
+      }
       else if (a == "--certify-step") {
         settings.certify_step = option_double(a, value());
         if (!(settings.certify_step > 0)) throw std::invalid_argument("--certify-step must be positive");
-      } else if (a == "--threads") settings.search.threads = option_int(a, value());
-      else if (a == "--time-limit") settings.time_limit_s = option_double(a, value());
+      } else if (a == "--threads") {
+        settings.search.threads = option_int(a, value());
+        if (settings.search.threads < 0) throw std::invalid_argument("--threads must be >= 0 (0: all cores)");
+      } else if (a == "--time-limit") {
+        settings.time_limit_s = option_double(a, value());
+        if (!(settings.time_limit_s > 0)) throw std::invalid_argument("--time-limit must be a positive number of seconds");
+      }
       else if (a == "--seed") settings.seed = static_cast<uint64_t>(option_int(a, value()));
       else if (a == "--planner") {
         planner = value();
@@ -178,6 +186,8 @@ int plan_command(const std::vector<std::string>& args) {
     }
     po.validate();
     if (output.empty()) throw std::invalid_argument("-o RESULT.json is required");
+    if (std::filesystem::is_directory(output))
+      throw std::invalid_argument("-o " + output + ": is a directory (expected the result file's path)");
     const Problem problem = po.load();
     for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
     if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };

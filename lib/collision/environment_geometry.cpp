@@ -525,12 +525,15 @@ void EnvironmentGeometry::build_field() const {
       const Vec3 lo = bounds_.lo - Vec3::Constant(settings_.margin_m);
       const Vec3 extent = bounds_.hi - bounds_.lo + Vec3::Constant(2 * settings_.margin_m);
       double h = settings_.resolution_m;
+      // Counted in doubles: an extent of many kilometres must not overflow the count (the inputs' lengths are
+      // bounded: geometry/shape.h kMaxLength_m).
+      if (!extent.allFinite()) throw std::invalid_argument("the obstacles' extent is not finite");
       auto count = [&](double hh) {
-        size_t c = 1;
-        for (int k = 0; k < 3; ++k) c *= static_cast<size_t>(std::ceil(extent[k] / hh)) + 1;
+        double c = 1;
+        for (int k = 0; k < 3; ++k) c *= std::ceil(extent[k] / hh) + 1;
         return c;
       };
-      while (count(h) > settings_.max_nodes) h *= 1.1;
+      while (count(h) > static_cast<double>(settings_.max_nodes)) h *= 1.1;
       f->origin = lo;
       f->h = h;
       f->inv_h = 1.0 / h;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "geometry/shape.h"
 
 namespace anthroplan {
 
@@ -236,6 +237,9 @@ TriangleMesh load_mesh(const std::string& path, const Vec3& scale) {
     throw InputError(path, 0, "unsupported mesh format '." + ext + "' (expected .stl, .obj or .off)");
   }
   if (mesh.triangles.empty()) throw InputError(path, 0, "mesh has no (non-degenerate) triangles");
+  for (const Vec3& v : mesh.vertices)
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxLength_m))
+      throw InputError(path, 0, "a vertex lies beyond 1e4 m (after the scale): not a scene in metres");
   // A negative scale mirrors the mesh: restore outward orientation.
   if (scale.x() * scale.y() * scale.z() < 0)
     for (auto& t : mesh.triangles) std::swap(t[1], t[2]);

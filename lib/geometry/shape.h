@@ -56,6 +56,10 @@ struct PlacedShape {
   Pose X_FS = Pose::Identity();
 };
 
+/// The largest length (m) a scene or a figure may give: a dimension, a coordinate of a position or of a mesh
+/// vertex (10 km). Inputs beyond it are errors; the distance fields and grids are sized from these extents.
+constexpr double kMaxLength_m = 1e4;
+
 /// Sides of the prism a cylinder is checked as: a regular polygon with vertices at angles 2 pi i / sides and
 /// the cylinder's circle inscribed, times the cylinder's length along z.
 constexpr int kCylinderSides = 32;

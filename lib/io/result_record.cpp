@@ -181,6 +181,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   const std::filesystem::path target(path);
   if (target.has_parent_path() && !std::filesystem::exists(target.parent_path()))
     std::filesystem::create_directories(target.parent_path());
+  if (std::filesystem::is_directory(target)) throw std::runtime_error("cannot write " + path + ": it is a directory");
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
@@ -191,7 +192,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
       throw std::runtime_error("cannot write " + path);
     }
   }
-  std::filesystem::rename(tmp, target);
+  std::error_code error;
+  std::filesystem::rename(tmp, target, error);
+  if (error) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot write " + path + ": " + error.message());
+  }
 }
 
 }  // namespace anthroplan

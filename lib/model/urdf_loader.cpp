@@ -1,6 +1,8 @@
 #include "model/urdf_loader.h"
 
 #include <tinyxml.h>
+
+#include <limits>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 #include <iomanip>
 #include <functional>
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
@@ -29,8 +32,50 @@ struct UrdfDocument {
   std::map<std::string, int> joint_order;  // document position
 };
 
+/// The deepest nesting of elements that TinyXML may parse: it parses recursively, so a deeper file would
+/// overflow the stack before it could be rejected (URDFs and SRDFs nest a few levels).
+constexpr int kMaxXmlDepth = 64;
+
+/// Throws when the XML text nests elements deeper than kMaxXmlDepth (comments, CDATA, declarations and
+/// processing instructions skipped; quoted attribute values may hold '>').
+void check_xml_depth(const std::string& path, const std::string& text) {
+  int depth = 0, line = 1;
+  auto skip_to = [&](size_t& i, const char* end) {
+    const size_t j = text.find(end, i);
+    const size_t stop = j == std::string::npos ? text.size() : j + std::strlen(end);
+    line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i), text.begin() + static_cast<std::ptrdiff_t>(stop), '\n'));
+    i = stop;
+  };
+  for (size_t i = 0; i < text.size();) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<') {
+      ++i;
+      continue;
+    }
+    if (text.compare(i, 4, "<!--") == 0) skip_to(i, "-->");
+    else if (text.compare(i, 9, "<![CDATA[") == 0) skip_to(i, "]]>");
+    else if (text.compare(i, 2, "<?") == 0) skip_to(i, "?>");
+    else if (text.compare(i, 2, "<!") == 0) skip_to(i, ">");
+    else if (text.compare(i, 2, "</") == 0) {
+      --depth;
+      skip_to(i, ">");
+    } else {
+      // A start tag: up to its '>' outside quotes; "/>" closes it at once.
+      size_t j = i + 1;
+      char quote = 0;
+      for (; j < text.size() && (quote || text[j] != '>'); ++j) {
+        if (text[j] == '\n') ++line;
+        if (quote ? text[j] == quote : (text[j] == '"' || text[j] == '\'')) quote = quote ? 0 : text[j];
+      }
+      if (!(j > i + 1 && j < text.size() && text[j - 1] == '/') && ++depth > kMaxXmlDepth)
+        throw InputError(path, line, "XML elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
+      i = j + 1;
+    }
+  }
+}
+
 void check_numbers(const std::string& path, const TiXmlElement* e, const char* attribute, size_t count,
-                   bool positive) {
+                   bool positive, double max_abs = std::numeric_limits<double>::infinity()) {
   const char* text = e->Attribute(attribute);
   if (!text) return;
   std::istringstream in(text);
@@ -48,6 +93,9 @@ void check_numbers(const std::string& path, const TiXmlElement* e, const char* a
     if (positive && !(v > 0))
       throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute +
                                            ": dimensions must be positive, got " + token);
+    if (std::abs(v) > max_abs)
+      throw InputError(path, e->Row(), std::string("<") + e->Value() + "> " + attribute + ": " + token +
+                                           " is beyond the largest length allowed, 1e4 m");
     values.push_back(v);
   }
   if (count && values.size() != count)
@@ -68,18 +116,18 @@ void check_geometry(const std::string& path, const TiXmlElement* geometry) {
   const std::string kind = g->Value();
   if (kind == "box") {
     require_attribute(path, g, "size");
-    check_numbers(path, g, "size", 3, true);
+    check_numbers(path, g, "size", 3, true, kMaxLength_m);
   } else if (kind == "cylinder") {
     require_attribute(path, g, "radius");
     require_attribute(path, g, "length");
-    check_numbers(path, g, "radius", 1, true);
-    check_numbers(path, g, "length", 1, true);
+    check_numbers(path, g, "radius", 1, true, kMaxLength_m);
+    check_numbers(path, g, "length", 1, true, kMaxLength_m);
   } else if (kind == "sphere") {
     require_attribute(path, g, "radius");
-    check_numbers(path, g, "radius", 1, true);
+    check_numbers(path, g, "radius", 1, true, kMaxLength_m);
   } else if (kind == "mesh") {
     require_attribute(path, g, "filename");
-    check_numbers(path, g, "scale", 3, false);
+    check_numbers(path, g, "scale", 3, false, kMaxLength_m);
   } else {
     throw InputError(path, g->Row(), "unknown geometry <" + kind + ">: expected box, cylinder, sphere or mesh");
   }
@@ -87,6 +135,10 @@ void check_geometry(const std::string& path, const TiXmlElement* geometry) {
 
 /// Parses an XML file whose root must be <robot> (URDF, SRDF); returns that root.
 const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) {
+  {
+    std::ifstream in(path, std::ios::binary);
+    check_xml_depth(path, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+  }
   if (!doc.LoadFile(path.c_str()))
     throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
@@ -100,6 +152,7 @@ UrdfDocument read_document(const std::string& path) {
   const TiXmlElement* robot = load_robot_xml(path, doc);
   UrdfDocument d;
   int order = 0;
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child link -> (parent link, joint)
   for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string kind = e->Value();
     const char* name = e->Attribute("name");
@@ -112,9 +165,23 @@ UrdfDocument read_document(const std::string& path) {
                                              "': expected revolute, continuous, prismatic or fixed");
       d.joint_line[name] = e->Row();
       d.joint_order[name] = order++;
+      // The joints must make a tree of the links: one parent per link, no joint from a link to itself.
+      const TiXmlElement* pe = e->FirstChildElement("parent");
+      const TiXmlElement* ce = e->FirstChildElement("child");
+      const char* parent = pe ? pe->Attribute("link") : nullptr;
+      const char* child = ce ? ce->Attribute("link") : nullptr;
+      if (parent && child) {
+        if (std::string(parent) == child)
+          throw InputError(path, e->Row(), "joint '" + std::string(name) + "' has link '" + child +
+                                               "' as both its parent and its child");
+        const auto [it, fresh] = parent_of.emplace(child, std::make_pair(std::string(parent), std::string(name)));
+        if (!fresh)
+          throw InputError(path, e->Row(), "link '" + std::string(child) + "' is the child of joints '" +
+                                               it->second.second + "' and '" + name + "': a link has one parent");
+      }
       for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string ck = c->Value();
-        if (ck == "origin") { check_numbers(path, c, "xyz", 3, false); check_numbers(path, c, "rpy", 3, false); }
+        if (ck == "origin") { check_numbers(path, c, "xyz", 3, false, kMaxLength_m); check_numbers(path, c, "rpy", 3, false); }
         else if (ck == "axis") check_numbers(path, c, "xyz", 3, false);
         else if (ck == "limit") {
           for (const char* a : {"lower", "upper", "effort", "velocity"}) check_numbers(path, c, a, 1, false);
@@ -135,7 +202,7 @@ UrdfDocument read_document(const std::string& path) {
         const std::string ck = c->Value();
         if (ck != "collision" && ck != "visual") continue;
         if (const TiXmlElement* o = c->FirstChildElement("origin")) {
-          check_numbers(path, o, "xyz", 3, false);
+          check_numbers(path, o, "xyz", 3, false, kMaxLength_m);
           check_numbers(path, o, "rpy", 3, false);
         }
         if (ck == "collision") {
@@ -146,22 +213,55 @@ UrdfDocument read_document(const std::string& path) {
       }
     }
   }
+  // Following parents from any link must end at a root, not come back round.
+  for (const auto& [link, up] : parent_of) {
+    std::set<std::string> seen{link};
+    for (auto it = parent_of.find(up.first); it != parent_of.end(); it = parent_of.find(it->second.first))
+      if (!seen.insert(it->first).second)
+        throw InputError(path, d.joint_line[it->second.second], "the joints form a cycle through link '" +
+                                                                    it->first + "' (joint '" + it->second.second + "')");
+  }
   return d;
 }
 
-std::vector<std::pair<std::string, std::string>> read_srdf(const std::string& path) {
+/// What an SRDF says that anthroplan reads (its disabled pairs), and the names of links and joints it refers to
+/// anywhere (to tell the user about names the URDF lacks).
+struct SrdfDocument {
+  std::string robot;
+  std::vector<std::pair<std::string, std::string>> disabled;
+  struct Reference { bool link; std::string name; int line; };
+  std::vector<Reference> references;
+  std::set<std::string> virtual_joints;
+};
+
+SrdfDocument read_srdf(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open SRDF file (missing or not a file)");
   TiXmlDocument doc;
   const TiXmlElement* robot = load_robot_xml(path, doc);
-  std::vector<std::pair<std::string, std::string>> pairs;
+  SrdfDocument s;
+  if (const char* n = robot->Attribute("name")) s.robot = n;
   for (const TiXmlElement* e = robot->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {
     const char* a = e->Attribute("link1");
     const char* b = e->Attribute("link2");
     if (!a || !b) throw InputError(path, e->Row(), "<disable_collisions> needs link1 and link2");
-    pairs.emplace_back(a, b);
+    s.disabled.emplace_back(a, b);
   }
-  return pairs;
+  // Link and joint names in the elements of the SRDF format (groups, chains, virtual and passive joints, end
+  // effectors, group states, disabled pairs).
+  std::function<void(const TiXmlElement*)> walk = [&](const TiXmlElement* e) {
+    const std::string kind = e->Value();
+    for (const char* a : {"link1", "link2", "base_link", "tip_link", "child_link", "parent_link"})
+      if (const char* v = e->Attribute(a)) s.references.push_back({true, v, e->Row()});
+    if (const char* v = e->Attribute("name")) {
+      if (kind == "link") s.references.push_back({true, v, e->Row()});
+      if (kind == "joint" || kind == "passive_joint") s.references.push_back({false, v, e->Row()});
+      if (kind == "virtual_joint") s.virtual_joints.insert(v);  // the SRDF's own: a joint name too
+    }
+    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) walk(c);
+  };
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) walk(e);
+  return s;
 }
 
 Pose to_pose(const urdf::Pose& p) {
@@ -209,7 +309,7 @@ std::string resolve_mesh_path(const std::string& filename, const std::string& ur
   return "";
 }
 
-Figure load_figure(const FigureSource& source) {
+Figure load_figure(const FigureSource& source, std::vector<std::string>* warnings) {
   const std::string& path = source.urdf_path;
   if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open URDF file (missing or not a file)");
   const UrdfDocument doc = read_document(path);
@@ -389,7 +489,25 @@ Figure load_figure(const FigureSource& source) {
   }
 
   std::vector<std::pair<std::string, std::string>> disabled;
-  if (!source.srdf_path.empty()) disabled = read_srdf(source.srdf_path);
+  if (!source.srdf_path.empty()) {
+    const SrdfDocument srdf = read_srdf(source.srdf_path);
+    // As MoveIt: an SRDF written for another robot is an error; names the URDF lacks are ignored, and said.
+    if (!srdf.robot.empty() && srdf.robot != model->getName())
+      throw InputError(source.srdf_path, 0, "the SRDF is for robot '" + srdf.robot + "', the URDF (" + path +
+                                                ") describes '" + model->getName() + "'");
+    std::set<std::string> link_names, joint_names;
+    for (const auto& [name, link] : model->links_) link_names.insert(name);
+    for (const auto& [name, joint] : model->joints_) joint_names.insert(name);
+    joint_names.insert(srdf.virtual_joints.begin(), srdf.virtual_joints.end());
+    int unknown = 0;
+    const SrdfDocument::Reference* first = nullptr;
+    for (const auto& r : srdf.references)
+      if (!(r.link ? link_names : joint_names).count(r.name) && ++unknown == 1) first = &r;
+    if (unknown && warnings)
+      warnings->push_back(source.srdf_path + ": " + std::to_string(unknown) + " references to links or joints the URDF does not have, ignored (the first, line " +
+                          std::to_string(first->line) + ": " + (first->link ? "link '" : "joint '") + first->name + "')");
+    disabled = srdf.disabled;
+  }
   return Figure(model->getName(), std::move(links), std::move(bodies), std::move(joints), disabled);
 }
 

@@ -1,5 +1,7 @@
 #include "scene/planning_scene.h"
 
+#include <sstream>
+
 #include "core/error.h"
 #include "geometry/mesh_io.h"
 #include "scene/yaml_reader.h"
@@ -36,7 +38,11 @@ std::vector<std::pair<std::string, double>> read_joint_state(const yaml::File& f
   if (names.size() != pos.size())
     f.fail(js["position"], where + ": " + std::to_string(names.size()) + " names but " + std::to_string(pos.size()) +
                                " positions");
-  for (size_t i = 0; i < names.size(); ++i) out.emplace_back(names[i], pos[i]);
+  for (size_t i = 0; i < names.size(); ++i) {
+    for (size_t k = 0; k < i; ++k)
+      if (names[k] == names[i]) f.fail(js["name"], where + ": joint '" + names[i] + "' named twice");
+    out.emplace_back(names[i], pos[i]);
+  }
   return out;
 }
 
@@ -57,8 +63,14 @@ Shape read_primitive(const yaml::File& f, const YAML::Node& p, const std::string
   const std::string type = f.string(t, where + " type");
   const YAML::Node dn = f.required(p, "dimensions", where);
   std::vector<double> d = f.numbers(dn, where + " dimensions");
-  for (double v : d)
+  for (double v : d) {
     if (!(v > 0)) f.fail(dn, where + ": dimensions must be positive, got " + std::to_string(v));
+    if (v > kMaxLength_m) {
+      std::ostringstream value;
+      value << v;
+      f.fail(dn, where + ": dimension " + value.str() + " m exceeds the largest allowed, 1e4 m");
+    }
+  }
   // shape_msgs/SolidPrimitive: BOX=1, SPHERE=2, CYLINDER=3 (numeric types as older MoveIt writes them).
   if (type == "box" || type == "1") {
     if (d.size() != 3) f.fail(dn, where + ": a box needs 3 dimensions [x, y, z]");
@@ -86,7 +98,10 @@ Shape read_mesh(const yaml::File& f, const YAML::Node& m, const std::string& whe
   TriangleMesh mesh;
   const YAML::Node vs = f.required(m, "vertices", where);
   f.expect_sequence(vs, where + " vertices");
-  for (const auto& v : vs) mesh.vertices.push_back(f.vec3(v, where + " vertex").cwiseProduct(scale));
+  for (const auto& v : vs) {
+    mesh.vertices.push_back(f.vec3(v, where + " vertex").cwiseProduct(scale));
+    if (!(mesh.vertices.back().cwiseAbs().maxCoeff() <= kMaxLength_m)) f.fail(v, where + ": a vertex beyond 1e4 m");
+  }
   const YAML::Node ts = f.required(m, "triangles", where);
   f.expect_sequence(ts, where + " triangles");
   for (const auto& t : ts) {
@@ -237,8 +252,10 @@ MotionRequest load_motion_request(const std::string& path) {
   f.expect_sequence(jcs, "joint_constraints");
   for (const auto& jc : jcs) {
     f.expect_map(jc, {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"}, "joint constraint");
-    r.goal.emplace_back(f.string(f.required(jc, "joint_name", "joint constraint"), "joint_name"),
-                        f.number(f.required(jc, "position", "joint constraint"), "position"));
+    const std::string name = f.string(f.required(jc, "joint_name", "joint constraint"), "joint_name");
+    for (const auto& [earlier, value] : r.goal)
+      if (earlier == name) f.fail(jc["joint_name"], "joint_constraints: joint '" + name + "' constrained twice");
+    r.goal.emplace_back(name, f.number(f.required(jc, "position", "joint constraint"), "position"));
   }
   return r;
 }

@@ -74,7 +74,7 @@ void apply_request(Problem& p, const MotionRequest& r) {
 }
 
 void load_parts(Problem& p) {
-  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source));
+  p.figure = std::make_shared<const Figure>(load_figure(p.figure_source, &p.warnings));
   SceneFrames frames;
   frames.root_link = p.figure->links().front().name;
   frames.X_W_root = p.figure_source.base.origin;

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "geometry/shape.h"
 
 namespace anthroplan::yaml {
 
@@ -106,7 +107,11 @@ Vec3 File::vec3(const YAML::Node& n, const std::string& what) const {
 Pose File::pose(const YAML::Node& n, const std::string& what) const {
   expect_map(n, {"position", "orientation"}, what);
   Pose X = Pose::Identity();
-  if (n["position"]) X.translation() = vec3(n["position"], what + " position");
+  if (n["position"]) {
+    X.translation() = vec3(n["position"], what + " position");
+    if (!(X.translation().cwiseAbs().maxCoeff() <= kMaxLength_m))
+      fail(n["position"], what + " position: a coordinate beyond 1e4 m");
+  }
   if (const YAML::Node o = n["orientation"]) {
     Eigen::Vector4d q;
     if (o.IsMap()) {

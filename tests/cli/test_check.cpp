@@ -104,13 +104,21 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   const std::string bad = dir.path() + "/bad.json";
   for (const char* option : {"--resolution x", "--smooth spline", "--safety-distance -1", "--smoothing-algorithm newton",
                              "--repair maybe", "--repair-budget -1", "--repair-budget 2.5", "--block-classification 1",
-                             "--lookahead yes", "--first-group-linkage torso"})
+                             "--lookahead yes", "--first-group-linkage torso", "--time-limit 0", "--time-limit -1",
+                             "--backtracks -1", "--threads -2"})
     EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " " + option,
                              test::kData).exit_code, 2) << option;
   EXPECT_EQ(run_anthroplan("plan " + test::kTestData + "/broken/problem_unknown_key/problem.yaml -o " + bad,
                            test::kData).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(bad));
   EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml", test::kData).exit_code, 2);
+  // A directory as the result file: refused before planning, nothing written beside it.
+  const CommandRun to_dir = run_anthroplan("plan " + test::kData + "/problems/human_simple.yaml -o " + dir.path(), test::kData);
+  EXPECT_EQ(to_dir.exit_code, 2);
+  EXPECT_NE(to_dir.err.find("is a directory"), std::string::npos) << to_dir.err;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir.path()).parent_path()))
+    EXPECT_EQ(entry.path().filename().string().find(std::filesystem::path(dir.path()).filename().string() + ".tmp"),
+              std::string::npos) << entry.path();
 }
 
 TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {

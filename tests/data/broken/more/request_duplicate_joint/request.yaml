@@ -1,0 +1,9 @@
+start_state:
+  joint_state:
+    name: [j1, j1]
+    position: [0.1, 0.0]
+goal_constraints:
+  - joint_constraints:
+      - {joint_name: j1, position: 1.0}
+      - {joint_name: j2, position: 0.5}
+group_name: arm
