@@ -108,7 +108,7 @@ constexpr double kConstraintTolerance = 1e-5;
 /// times, each round's optimization allowed 1/kDipRoundShare of the first's evaluations, and only in a result
 /// whose constraints fall short by kDipFeasible_m at most. (On the shipped problems at a 1 cm safety distance:
 /// two_apertures 9.35 to 9.07 rad and from 5.2 to 10 mm, human48_two_apertures 3.94 to 3.44 rad and from 7.6 to
-/// 12 mm, box_reach 4.86 to 4.55 rad. Generated human_aperture, whose hands stay 6-8 mm short of the
+/// 12 mm, box_reach 4.86 to 4.53 rad. Generated human_aperture, whose hands stay 6-8 mm short of the
 /// requirement, took four times as long with more points and did not come farther.)
 constexpr int kDipSamples = 8;
 constexpr int kDipRounds = 2;
@@ -216,7 +216,10 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
     const std::vector<std::pair<int, double>> found = dips(p, x);
     if (found.empty()) break;
     p.extra.insert(p.extra.end(), found.begin(), found.end());
-    result = optimize_once(p, s, lo, hi, x, std::max(1, s.max_evaluations / kDipRoundShare));
+    // A round that fails leaves x where the round before ended, and that round's result stands.
+    const std::string refined = optimize_once(p, s, lo, hi, x, std::max(1, s.max_evaluations / kDipRoundShare));
+    if (refined == "failure") break;
+    result = refined;
   }
   return result;
 }
