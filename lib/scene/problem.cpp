@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "geometry/shape.h"
 #include "scene/yaml_reader.h"
 
 namespace anthroplan {
@@ -44,6 +45,8 @@ BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
       }
       const auto v = f.numbers(kv.second, "base limits " + name, 2);
       if (v[0] > v[1]) f.fail(kv.second, "base limits " + name + ": lower above upper");
+      if (name != "base_yaw" && !(std::abs(v[0]) <= kMaxLength_m && std::abs(v[1]) <= kMaxLength_m))
+        f.fail(kv.second, "base limits " + name + ": beyond the largest length allowed, 1e4 m");
       double* lo = name == "base_x" ? &base.x_lo : name == "base_y" ? &base.y_lo : name == "base_z" ? &base.z_lo : &base.yaw_lo;
       double* hi = name == "base_x" ? &base.x_hi : name == "base_y" ? &base.y_hi : name == "base_z" ? &base.z_hi : &base.yaw_hi;
       *lo = v[0];

@@ -13,12 +13,19 @@ namespace anthroplan::yaml {
 File::File(std::string path) : path_(std::move(path)) {
   std::ifstream in(path_);
   if (!std::filesystem::is_regular_file(path_) || !in) throw InputError(path_, 0, "cannot open file (missing or not a file)");
+  std::vector<YAML::Node> documents;
   try {
-    root_ = YAML::Load(in);
+    documents = YAML::LoadAll(in);
   } catch (const YAML::Exception& e) {
     throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
   }
-  if (!root_.IsDefined() || root_.IsNull()) throw InputError(path_, 0, "empty YAML document");
+  // One document: a second one after "---" would be ignored, and what it says lost without a word.
+  std::vector<YAML::Node> given;
+  for (const YAML::Node& d : documents)
+    if (d.IsDefined() && !d.IsNull()) given.push_back(d);
+  if (given.size() > 1) throw InputError(path_, line(given[1]), "a second YAML document: expected one");
+  if (given.empty()) throw InputError(path_, 0, "empty YAML document");
+  root_ = given.front();
 }
 
 void File::fail(const YAML::Node& at, const std::string& what) const { throw InputError(path_, line(at), what); }
