@@ -1,8 +1,6 @@
 #include "model/urdf_loader.h"
 
 #include <tinyxml.h>
-
-#include <limits>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <functional>
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -135,11 +134,12 @@ void check_geometry(const std::string& path, const TiXmlElement* geometry) {
 
 /// Parses an XML file whose root must be <robot> (URDF, SRDF); returns that root.
 const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) {
-  {
-    std::ifstream in(path, std::ios::binary);
-    check_xml_depth(path, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
-  }
-  if (!doc.LoadFile(path.c_str()))
+  // Read once: checked for its depth, then parsed from the same text.
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  check_xml_depth(path, text);
+  doc.Parse(text.c_str());
+  if (doc.Error())
     throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
