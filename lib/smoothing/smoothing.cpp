@@ -104,6 +104,12 @@ constexpr double kCcsaDualTolerance = 1e-8;
 
 /// Each constraint's tolerance (m): a shortfall this small counts as met.
 constexpr double kConstraintTolerance = 1e-5;
+/// A result short of a constraint by more than kFinalTolerance_m (and at most kDipFeasible_m) is pushed to
+/// meet them all within it, by one more optimization of at most kRestoreEvaluations evaluations whose
+/// tolerance is kFinalTolerance_m; kept when it gets there. (Optimized at that tolerance throughout, the paths
+/// came out longer: box_reach 4.75 against 4.53 rad; without it, two_apertures ended 8 um short of 1 cm.)
+constexpr double kFinalTolerance_m = 1e-7;
+constexpr int kRestoreEvaluations = 20;
 /// Dips between constraint points: looked for at fractions 1/kDipSamples of each segment, at most kDipRounds
 /// times, each round's optimization allowed 1/kDipRoundShare of the first's evaluations, and only in a result
 /// whose constraints fall short by kDipFeasible_m at most. (On the shipped problems at a 1 cm safety distance:
@@ -114,7 +120,8 @@ constexpr int kDipSamples = 8;
 constexpr int kDipRounds = 2;
 constexpr int kDipRoundShare = 4;
 constexpr double kDipFeasible_m = 1e-3;
-/// A dip shallower than this is left (path clearances are measured to 0.5 mm: metrics/path_metrics.h).
+/// A dip shallower than this is left (at 1e-5 m: more rounds on generated human_clutter 0000, the same least
+/// clearances on the shipped and generated problems; docs/measurements.md).
 constexpr double kDipDepth_m = 5e-4;
 /// The straight start's penalty phase: the weight of a squared shortfall (per m^2, against an objective of
 /// squared steps in rad^2), and the margin (m) it keeps beyond the required clearance.
@@ -148,13 +155,14 @@ void bound_ccsa(nlopt::opt& opt) {
 /// One NLopt run on `p` from x (within lo..hi) of at most `evaluations`, leaving in x the best point found (the
 /// start when NLopt failed); returns NLopt's result name ("failure" when it threw).
 std::string optimize_once(WaypointProblem& p, const SmoothingSettings& s, const std::vector<double>& lo,
-                          const std::vector<double>& hi, std::vector<double>& x, int evaluations) {
+                          const std::vector<double>& hi, std::vector<double>& x, int evaluations,
+                          double tolerance_m = kConstraintTolerance) {
   nlopt::opt opt(s.algorithm == SmoothingSettings::Algorithm::gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA,
                  static_cast<unsigned>(x.size()));
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_min_objective(objective_callback, &p);
-  opt.add_inequality_mconstraint(constraint_callback, &p, std::vector<double>(p.constraints(), kConstraintTolerance));
+  opt.add_inequality_mconstraint(constraint_callback, &p, std::vector<double>(p.constraints(), tolerance_m));
   opt.set_maxeval(evaluations);
   opt.set_xtol_rel(1e-5);
   opt.set_ftol_rel(1e-3);  // stop once an iteration gains less than 0.1%
@@ -170,6 +178,13 @@ std::string optimize_once(WaypointProblem& p, const SmoothingSettings& s, const 
     x = start;  // keep the input waypoints
     return "failure";
   }
+}
+
+/// The largest constraint value of `p` at x (m; <= 0 where every constraint holds).
+double largest_shortfall(const WaypointProblem& p, const std::vector<double>& x) {
+  std::vector<double> shortfall(p.constraints());
+  p.constraint_values(x.data(), shortfall.data(), nullptr);
+  return *std::max_element(shortfall.begin(), shortfall.end());
 }
 
 /// The points between the constraint points where the path of x dips below what `p` requires: per segment the
@@ -210,9 +225,7 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
   for (int round = 0; round < kDipRounds && result != "failure"; ++round) {
     // Only a result that (nearly) meets every constraint is refined: where the requirement cannot be met at
     // the constraint points (a hand through a narrow aperture), more of them cost time and do not help.
-    std::vector<double> shortfall(p.constraints());
-    p.constraint_values(x.data(), shortfall.data(), nullptr);
-    if (*std::max_element(shortfall.begin(), shortfall.end()) > kDipFeasible_m) break;
+    if (largest_shortfall(p, x) > kDipFeasible_m) break;
     const std::vector<std::pair<int, double>> found = dips(p, x);
     if (found.empty()) break;
     p.extra.insert(p.extra.end(), found.begin(), found.end());
@@ -220,6 +233,14 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
     const std::string refined = optimize_once(p, s, lo, hi, x, std::max(1, s.max_evaluations / kDipRoundShare));
     if (refined == "failure") break;
     result = refined;
+  }
+  if (result == "failure") return result;
+  const double short_by = largest_shortfall(p, x);
+  if (short_by > kFinalTolerance_m && short_by <= kDipFeasible_m) {
+    std::vector<double> restored = x;
+    if (optimize_once(p, s, lo, hi, restored, kRestoreEvaluations, kFinalTolerance_m) != "failure" &&
+        largest_shortfall(p, restored) <= kFinalTolerance_m)
+      x = std::move(restored);
   }
   return result;
 }
@@ -305,9 +326,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   auto keeps_least = [&](const WaypointProblem& p, const std::vector<double>& x) {
     WaypointProblem check = p;
     check.required.assign(p.required.size(), least);
-    std::vector<double> shortfall(check.constraints());
-    check.constraint_values(x.data(), shortfall.data(), nullptr);
-    return *std::max_element(shortfall.begin(), shortfall.end()) <= kConstraintTolerance;
+    return largest_shortfall(check, x) <= kConstraintTolerance;
   };
   // Two starts, optimized side by side (each deterministic on its own): the waypoints of the shortcut path,
   // and the straight motion from the first point to the last through as many waypoints, which mostly collides
@@ -371,9 +390,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       straight_result = "failure";
       return;
     }
-    std::vector<double> shortfall(straight.constraints());
-    straight.constraint_values(straight_best.data(), shortfall.data(), nullptr);
-    if (*std::max_element(shortfall.begin(), shortfall.end()) > kStraightGiveUp_m ||
+    if (largest_shortfall(straight, straight_best) > kStraightGiveUp_m ||
         objective_of(straight, straight_path(straight_best)) >= kStraightObjectiveRatio * first_start_objective) {
       straight_result = "failure";
       return;
@@ -417,9 +434,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   // (there is no unsmoothed form to go back to).
   if (straight_result != "failure") {
     const Path v = straight_path(straight_best);
-    std::vector<double> shortfall(straight.constraints());
-    straight.constraint_values(straight_best.data(), shortfall.data(), nullptr);
-    bool ok = std::all_of(shortfall.begin(), shortfall.end(), [](double c) { return c <= kConstraintTolerance; });
+    bool ok = largest_shortfall(straight, straight_best) <= kConstraintTolerance;
     ok = ok && objective_of(straight, v) < objective_of(wp, result);
     for (int k = 0; ok && k + 1 < m; ++k) ok = certifier.segment_free(v[k], v[k + 1]);
     if (ok) {

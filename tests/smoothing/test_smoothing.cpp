@@ -222,10 +222,12 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
 TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
   // These plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
   // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance (up to
-  // the safety distance) between the optimizer's constraint points too, within what the path's clearance is
-  // measured to (0.5 mm). Requiring no more than each link's own least clearance, as the smoother once did,
-  // the first two came to 8.7 mm (ends 10 mm) and 6.4 mm (ends 11.9 mm); with constraints at the waypoints and
-  // the segments' midpoints alone, two_apertures came to 5.2 mm and human48_two_apertures to 7.6 mm.
+  // the safety distance) between the optimizer's constraint points too, to 1 um (the least clearance is a lower
+  // bound within 0.01 mm: metrics/path_metrics.h). Requiring no more than each link's own least clearance, as
+  // the smoother once did, the first two came to 8.7 mm (ends 10 mm) and 6.4 mm (ends 11.9 mm); with
+  // constraints at the waypoints and the segments' midpoints alone, two_apertures came to 5.2 mm and
+  // human48_two_apertures to 7.6 mm; with those and the dips between them, but within the optimizer's
+  // constraint tolerance (10 um) alone, two_apertures came to 8 um short of 1 cm.
   for (const std::string name : {"three_doorways", "human48_two_apertures", "two_apertures"}) {
     SCOPED_TRACE(name);
     Planned p(name);
@@ -244,7 +246,7 @@ TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
     ASSERT_TRUE(a.certified);
     const double wanted = std::min(s.safety_distance_m, ends);
     EXPECT_LT(a.raw_metrics.min_clearance_m, wanted - 1e-3);
-    EXPECT_GE(a.metrics.min_clearance_m, wanted - 5e-4);
+    EXPECT_GE(a.metrics.min_clearance_m, wanted - 1e-6);
   }
 }
 
