@@ -41,7 +41,8 @@ target_link_libraries(anthroplan_model PUBLIC anthroplan_geometry PRIVATE PkgCon
 # collision: the collision world; exact and fast queries, clearance (the only place that includes Embree).
 add_library(anthroplan_collision lib/collision/collision_world.cpp lib/collision/sphere_cover.cpp
   lib/collision/environment_geometry.cpp lib/collision/hull_separation.cpp
-  lib/collision/motion_bound.cpp lib/collision/path_certificate.cpp lib/collision/ray_caster.cpp)
+  lib/collision/motion_bound.cpp lib/collision/path_certificate.cpp lib/collision/ray_caster.cpp
+  lib/collision/exact_replay.cpp)
 target_link_libraries(anthroplan_collision PUBLIC anthroplan_model PRIVATE embree Threads::Threads)
 
 # scene: environments, planning-scene / request / problem YAML.

@@ -77,6 +77,15 @@ def load_sweep(path):
     return sweep
 
 
+def mbm_problem_args(build_dir, problem_set, n):
+    """The arguments of `anthroplan plan` that name MotionBenchMaker problem n of a set (Baxter, both arms)."""
+    directory = os.path.join(build_dir, "mbm", "problems", problem_set)
+    baxter = os.path.join(ROOT, "data", "external", "baxter")
+    return ["--urdf", os.path.join(baxter, "baxter_mbm.urdf"), "--srdf", os.path.join(baxter, "baxter.srdf"),
+            "--scene", os.path.join(directory, f"scene{n:04d}.yaml"),
+            "--request", os.path.join(directory, f"request{n:04d}.yaml")]
+
+
 def expand_problems(sweep, build_dir):
     """Each problem as (label, arguments of `anthroplan plan` that name it).
 
@@ -119,12 +128,8 @@ def expand_problems(sweep, build_dir):
             directory = os.path.join(build_dir, "mbm", "problems", p["mbm"])
             if not os.path.isdir(directory):
                 raise SweepError(f"problem set {p['mbm']}: no directory {directory} (build first)")
-            baxter = os.path.join(ROOT, "data", "external", "baxter")
             for n in range(1, int(p.get("first", 1)) + 1):
-                out.append((f"{p['mbm']}/{n:04d}", ["--urdf", os.path.join(baxter, "baxter_mbm.urdf"),
-                                                    "--srdf", os.path.join(baxter, "baxter.srdf"),
-                                                    "--scene", os.path.join(directory, f"scene{n:04d}.yaml"),
-                                                    "--request", os.path.join(directory, f"request{n:04d}.yaml")]))
+                out.append((f"{p['mbm']}/{n:04d}", mbm_problem_args(build_dir, p["mbm"], n)))
         else:
             raise SweepError(f"problem {p!r}: expected a path, {{mbm: SET, first: N}} or {{generated: DIR}}")
     return out

@@ -20,6 +20,7 @@ anthroplan_test(test_geometry SOURCES geometry/test_shape.cpp geometry/test_mesh
 anthroplan_test(test_model SOURCES model/test_figure.cpp model/test_kinematics.cpp LIBS anthroplan_model)
 anthroplan_test(test_collision SOURCES collision/test_collision_world.cpp collision/test_fast_vs_exact.cpp
   collision/test_motion_bound.cpp collision/test_ray_caster.cpp collision/test_hull_separation.cpp collision/test_distance_field.cpp
+  collision/test_exact_replay.cpp
   LIBS anthroplan_scene)
 anthroplan_test(test_scene SOURCES scene/test_scene.cpp LIBS anthroplan_scene)
 anthroplan_test(test_cspace SOURCES cspace/test_group_search.cpp LIBS anthroplan_cspace)
@@ -51,6 +52,9 @@ add_test(NAME Experiments.SuccessPlotCountsCertifiedRunsWithinBudget
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_success_plot.py)
 add_test(NAME Experiments.WorkflowPlansShardsAndRunsUnderBothProfiles
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_workflow.py $<TARGET_FILE:anthroplan>)
+# Every solved record of a sweep replayed by `anthroplan verify` (experiments/verify_records.py).
+add_test(NAME Experiments.VerifyRecordsReplaysSolvedRecordsExactly
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_verify_records.py $<TARGET_FILE:anthroplan>)
 # The problem generator: deterministic, checked, and the shipped sets in data/generated/ up to date.
 add_test(NAME Experiments.GeneratedProblemsAreDeterministicCheckedAndShipped
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_generate_problems.py $<TARGET_FILE:anthroplan>)

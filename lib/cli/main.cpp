@@ -18,9 +18,11 @@ void usage(std::ostream& out) {
          "                                          the same for a published problem set\n"
          "  plan PROBLEM.yaml -o RESULT.json        plan with the Cspace-group planner, write the result record\n"
          "  render RESULT.json -o FILM.png          a filmstrip of the motion in its scene (ray-traced)\n"
-         "  export RESULT.json --gltf OUT.glb       the motion as an animated glTF 2.0 binary\n\n"
+         "  export RESULT.json --gltf OUT.glb       the motion as an animated glTF 2.0 binary\n"
+         "  verify RESULT.json                      replay a solved record with the exact backend: collision-free,\n"
+         "                                          within the limits, from the start to the goal?\n\n"
          "Run 'anthroplan <command> --help' for a command's options.\n"
-         "Exit status: 0 success, 1 a negative answer (invalid start/goal), 2 bad input.\n";
+         "Exit status: 0 success, 1 a negative answer (invalid start/goal, a claim that does not hold), 2 bad input.\n";
 }
 
 }  // namespace
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
   if (command == "plan") return anthroplan::cli::plan_command(args);
   if (command == "render") return anthroplan::cli::render_command(args);
   if (command == "export") return anthroplan::cli::export_command(args);
+  if (command == "verify") return anthroplan::cli::verify_command(args);
   std::cerr << "anthroplan: unknown command '" << command << "'\n";
   usage(std::cerr);
   return 2;

@@ -24,6 +24,8 @@ RecordedPlan read_result_record(const std::string& path) {
                                                static_cast<int>(plan.joint_names.size()));
     plan.points.push_back(Eigen::Map<const Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(q.size())));
   }
+  if (const YAML::Node metrics = root["metrics"]; metrics && metrics.IsMap() && metrics["length_rad"])
+    plan.length_rad = file.number(metrics["length_rad"], "metrics.length_rad");
   return plan;
 }
 

@@ -197,5 +197,53 @@ TEST(CheckCommand, AGoalInCollisionExitsOneAndNamesThePair) {
   EXPECT_NE(r.out.find("obstacle 'post'"), std::string::npos) << r.out;
 }
 
+TEST(VerifyCommand, ConfirmsAPlannedRecordAndRefutesOneCutThroughTheShelf) {
+  test::TempDir dir;
+  const std::string record_path = dir.path() + "/r.json";
+  const CommandRun plan = run_anthroplan("plan problems/human_clutter.yaml -o " + record_path + " --quiet", test::kData);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const CommandRun ok = run_anthroplan("verify " + record_path, test::kData);
+  EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
+  for (const char* line : {"starts at the start", "ends at the goal", "within the joint limits", "collision-free",
+                           "(the record: ", "\nverified\n"})
+    EXPECT_NE(ok.out.find(line), std::string::npos) << line << "\n" << ok.out;
+  // The same record run again on one thread, at a finer step, with its problem named: the same verdict.
+  EXPECT_EQ(run_anthroplan("verify " + record_path + " problems/human_clutter.yaml --threads 1 --step 0.005",
+                           test::kData).exit_code, 0);
+
+  std::ifstream in(record_path);
+  const std::string record((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.path() + "/" + name) << text;
+    return dir.path() + "/" + name;
+  };
+  // The trajectory replaced by the straight motion from its first point to its last: through a shelf board.
+  const std::string key = "{\"positions\":[";
+  const size_t points = record.find("\"points\":[");
+  const size_t first = record.find(key, points), last = record.rfind(key);
+  ASSERT_TRUE(points != std::string::npos && first != std::string::npos && last > first);
+  auto positions = [&](size_t at) { return record.substr(at, record.find(']', at) + 1 - at); };
+  const size_t end = record.find("}]", last) + 2;
+  const std::string straight = record.substr(0, points) + "\"points\":[" + positions(first) + ",\"time_from_start\":0}," +
+                               positions(last) + ",\"time_from_start\":1}]" + record.substr(end);
+  const CommandRun cut = run_anthroplan("verify " + write("straight.json", straight) + " problems/human_clutter.yaml",
+                                        test::kData);
+  EXPECT_EQ(cut.exit_code, 1) << cut.out << cut.err;
+  for (const char* line : {"NOT collision-free", "between points 0 and 1", "shelf", "NOT what the record says",
+                           "\nNOT verified\n"})
+    EXPECT_NE(cut.out.find(line), std::string::npos) << line << "\n" << cut.out;
+
+  // A record that claims no trajectory, and bad command lines: bad input.
+  std::string unsolved = record;
+  unsolved.replace(unsolved.find("\"status\":\"solved\""), 17, "\"status\":\"timeout\"");
+  const CommandRun none = run_anthroplan("verify " + write("unsolved.json", unsolved), test::kData);
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_NE(none.err.find("not solved (status timeout)"), std::string::npos) << none.err;
+  for (const char* options : {"--step 0", "--step -1", "--step x", "--threads -1", "--frames 2", ""})
+    EXPECT_EQ(run_anthroplan(std::string("verify ") + (*options ? record_path + " " + options : std::string()),
+                             test::kData).exit_code, 2) << options;
+  EXPECT_EQ(run_anthroplan("verify " + dir.path() + "/missing.json", test::kData).exit_code, 2);
+}
+
 }  // namespace
 }  // namespace anthroplan

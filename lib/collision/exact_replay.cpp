@@ -1,0 +1,113 @@
+#include "collision/exact_replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "collision/path_certificate.h"
+#include "core/parallel.h"
+
+namespace anthroplan {
+
+namespace {
+
+/// The pieces segment a -> b is cut into: the fewest equal ones no longer than `step` on any joint.
+size_t pieces_of(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step) {
+  const double longest = (b - a).cwiseAbs().maxCoeff();
+  return std::max<size_t>(1, static_cast<size_t>(std::ceil(longest / step)));
+}
+
+/// What one segment's configurations showed (the first point's own check counts on segment 0).
+struct SegmentReplay {
+  size_t configurations = 0, colliding = 0;
+  size_t first_colliding = kNone;  // j of the first colliding configuration
+  static constexpr size_t kNone = ~size_t{0};
+};
+
+}  // namespace
+
+ReplayReport replay_exactly(const CollisionWorld& world, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
+                            const std::vector<Eigen::VectorXd>& trajectory, const ReplaySettings& settings) {
+  const Figure& figure = world.figure();
+  const Eigen::Index dofs = figure.dof_count();
+  if (!(settings.step > 0)) throw std::invalid_argument("replay step must be positive");
+  for (size_t k = 0; k < trajectory.size(); ++k)
+    if (trajectory[k].size() != dofs)
+      throw std::invalid_argument("trajectory point " + std::to_string(k) + " has " +
+                                  std::to_string(trajectory[k].size()) + " values; the figure has " +
+                                  std::to_string(dofs) + " degrees of freedom");
+    else if (!trajectory[k].allFinite())
+      throw std::invalid_argument("trajectory point " + std::to_string(k) + " is not finite");
+  if (start.size() != dofs || goal.size() != dofs) throw std::invalid_argument("start or goal of the wrong size");
+  ReplayReport report;
+  report.points = trajectory.size();
+  if (trajectory.empty()) return report;
+  report.start_error = (trajectory.front() - start).cwiseAbs().maxCoeff();
+  report.goal_error = (trajectory.back() - goal).cwiseAbs().maxCoeff();
+  report.length = path_length(trajectory);
+  for (size_t k = 0; k < trajectory.size(); ++k) {
+    bool outside = false;
+    for (Eigen::Index d = 0; d < dofs; ++d) {
+      const double q = trajectory[k][d];
+      const double excess = std::max(figure.lower(static_cast<int>(d)) - q, q - figure.upper(static_cast<int>(d)));
+      if (excess <= settings.tolerance) continue;
+      if (!outside && report.limit_point < 0) {
+        report.limit_point = static_cast<int>(k);
+        report.limit_dof = static_cast<int>(d);
+        report.limit_excess = excess;
+      }
+      outside = true;
+    }
+    report.points_outside_limits += outside;
+  }
+
+  // Segment k checks the configurations at fractions j / n of it, j = 1..n (segment 0 also j = 0: the first
+  // point); a trajectory of one point is that point alone.
+  const size_t segments = trajectory.size() - 1;
+  std::vector<size_t> pieces(segments);
+  double total = 1;
+  for (size_t k = 0; k < segments; ++k) {
+    pieces[k] = pieces_of(trajectory[k], trajectory[k + 1], settings.step);
+    total += static_cast<double>(pieces[k]);
+  }
+  if (total > settings.max_configurations)
+    throw std::invalid_argument("replaying the trajectory at a step of " + std::to_string(settings.step) +
+                                " takes " + std::to_string(total) + " configurations, more than " +
+                                std::to_string(settings.max_configurations));
+  auto collides = [&](const Eigen::VectorXd& q, std::vector<Contact>* contacts) {
+    FigureState state;
+    forward_kinematics(figure, q, state);
+    return world.in_collision_exact(state, world.full_query(), contacts);
+  };
+  // Configuration j of segment k: its ends exactly, between them a + (j / n) (b - a).
+  auto configuration = [&](size_t k, size_t j) -> Eigen::VectorXd {
+    if (j == 0) return trajectory[k];
+    if (j == pieces[k]) return trajectory[k + 1];
+    const double u = static_cast<double>(j) / static_cast<double>(pieces[k]);
+    return trajectory[k] + u * (trajectory[k + 1] - trajectory[k]);
+  };
+  std::vector<SegmentReplay> replayed(std::max<size_t>(1, segments));
+  parallel_for(replayed.size(), [&](size_t k) {
+    SegmentReplay& r = replayed[k];
+    const size_t first = k == 0 ? 0 : 1, last = segments == 0 ? 0 : pieces[k];
+    for (size_t j = first; j <= last; ++j) {
+      ++r.configurations;
+      if (!collides(configuration(k, j), nullptr)) continue;
+      ++r.colliding;
+      if (r.first_colliding == SegmentReplay::kNone) r.first_colliding = j;
+    }
+  }, settings.threads);
+  for (size_t k = 0; k < replayed.size(); ++k) {
+    const SegmentReplay& r = replayed[k];
+    report.configurations += r.configurations;
+    report.colliding_configurations += r.colliding;
+    if (r.first_colliding == SegmentReplay::kNone || report.collision_segment >= 0) continue;
+    report.collision_segment = static_cast<int>(k);
+    report.collision_at = segments == 0 ? 0.0 : static_cast<double>(r.first_colliding) / static_cast<double>(pieces[k]);
+    collides(configuration(k, r.first_colliding), &report.contacts);
+  }
+  return report;
+}
+
+}  // namespace anthroplan
