@@ -1123,7 +1123,10 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
       const double r = s.radius + margins.pair_point_m(small, large, s.center.norm() + s.radius);
       return field.clear_of(c, r) || field.ball_free(c, r);
     });
-    if (!clear) return false;
+    if (clear) continue;
+    // Refined: the two hulls (which hold the links) farther apart than the pair moves. Links nearer each
+    // other than their covers' spheres reach past them (a gripper beside the torso) are proven so.
+    if (!refine || !(hull_distance_lower_bound(ga.hull_B, X_WA, gb.hull_B, X_WBb) > m)) return false;
   }
   return true;
 }

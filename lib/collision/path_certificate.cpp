@@ -58,18 +58,19 @@ SegmentCertificate PathCertifier::segment(const Eigen::VectorXd& a, const Eigen:
     const double half = 0.5 * (u1 - u0);
     bound_.link_margins(abs_delta * half, margins);
     at(mid);
-    // The clearance refinement (costly) only where the alternative is a discrete check: a longer piece
-    // that the cheaper tiers cannot prove is halved instead. (MotionBenchMaker easy 1-100 and the shipped
+    // The clearance refinement (costly) only on pieces no longer than discrete_step: a longer piece that
+    // the cheaper tiers cannot prove is halved instead. (MotionBenchMaker easy 1-100 and the shipped
     // problems: the same certificates, continuous or at the same step, as refining every piece; easy 0003's
     // certificate 45 M to 30 M instructions.)
-    const bool leaf = full_step * (u1 - u0) <= discrete_step_;
-    if (world_.clear_by(state, query_, margins, leaf)) continue;
+    const double length = full_step * (u1 - u0);
+    const bool refine = length <= discrete_step_;
+    if (world_.clear_by(state, query_, margins, refine)) continue;
     if (world_.in_collision(state, query_)) {
       out.free = false;
       out.collision_at = mid;
       return out;
     }
-    if (leaf) {
+    if (length <= discrete_step_ * kDiscreteFloor) {
       out.continuous = false;
       out.max_discrete_step = std::max(out.max_discrete_step, full_step * half);
       for (double u : {u0, u1})
@@ -91,8 +92,8 @@ bool PathCertifier::segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd
   const Eigen::VectorXd delta = b - a;
   const Eigen::VectorXd abs_delta = delta.cwiseAbs();
   const double full_step = abs_delta.maxCoeff();
-  // segment()'s leaf pieces, halved from [0, 1] until no longer than discrete_step; the grid of their ends and
-  // midpoints (dyadic, so exact) holds every point it checks.
+  // Pieces halved from [0, 1] until no longer than discrete_step (where segment() starts refining the
+  // clearance); the grid of their ends and midpoints (dyadic, so exact) holds every point it checks.
   double leaf = 1.0;
   while (full_step * leaf > discrete_step_) leaf *= 0.5;
   const double fine = 0.5 * leaf;

@@ -1,9 +1,15 @@
 #pragma once
 /// Certificates for straight joint-space motions: a segment is collision-free when, at the midpoint of each
 /// piece of it, every link keeps more clearance than the piece lets it move (motion_bound.h); pieces that
-/// cannot be proven so are halved. A piece no longer than `discrete_step` (rad, or m for base translations,
-/// on every DOF) that still cannot be proven is checked at its ends and midpoint instead (a discrete check
-/// at that step). Answers agree with the exact backend: a collision reported is an exact one.
+/// cannot be proven so are halved (those no longer than `discrete_step`, rad or m for base translations on
+/// every DOF, with the clearance refined). A piece no longer than discrete_step * kDiscreteFloor that still
+/// cannot be proven is checked at its ends and midpoint instead (a discrete check at that step). Answers
+/// agree with the exact backend: a collision reported is an exact one.
+///
+/// The floor lies far below the step a replay checks at: with the discrete check at discrete_step itself,
+/// two of the 2,116 solved records of the paper profile (a PRM path smoothed, a PathSimplifier path) held a
+/// configuration between the certificate's checks, 4.8 and 3 mrad apart, that `anthroplan verify` found in
+/// collision at a step of 0.01 (a gripper against the torso, a hand against a box).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -13,6 +19,9 @@
 #include "core/rng.h"
 
 namespace anthroplan {
+
+/// The shortest piece halved further where the motion bound cannot prove it, as a fraction of discrete_step.
+constexpr double kDiscreteFloor = 1.0 / 64;
 
 struct SegmentCertificate {
   bool free = true;
@@ -33,9 +42,11 @@ class PathCertifier {
   SegmentCertificate segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
 
   /// segment(a, b).free, found faster where only the verdict is wanted (shortcuts, the local repair's tree
-  /// edges): every point segment() may check lies on the grid of its leaf pieces' ends and midpoints, and it
-  /// reports a collision exactly when one of those points collides (a proven piece holds none), so checking
-  /// that grid gives the same verdict. Long pieces are first offered to the motion bound's cheaper tiers.
+  /// edges): the grid of the ends and midpoints of pieces no longer than discrete_step, checked. A collision
+  /// there is one that segment() finds (a piece it proves holds none; one it cannot prove it halves down to
+  /// that grid and beyond); a collision thinner than the grid, which segment() may find between its points,
+  /// it may not (callers that report a certificate certify with segment(): certify_trajectory). Long pieces
+  /// are first offered to the motion bound's cheaper tiers.
   /// A long segment is checked on two threads where there are two cores (the verdict is the same).
   /// With `only`, the segment is checked for that query's links and pairs instead of the certifier's.
   bool segment_free(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const CollisionQuery* only = nullptr) const;
