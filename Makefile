@@ -32,10 +32,13 @@ bench: build
 	$(BUILD)/bench/anthroplan_cspace_bench
 	$(BUILD)/bench/anthroplan_planner_bench
 
-# A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; then its table,
-# its OMPL benchmark logs (ompl_logs/, for Planner Arena) and its success plot (success.png, success.pdf).
+# A sweep (experiments/$(PROFILE).yaml: quick by default, PROFILE=full for the paper's), resumable; every solved
+# record replayed by the exact backend (anthroplan verify: fails the target when one does not hold; verified.txt);
+# then its table, its OMPL benchmark logs (ompl_logs/, for Planner Arena) and its success plot (success.png, .pdf).
 experiments: build
 	/usr/bin/python3 experiments/run_sweep.py experiments/$(PROFILE).yaml --anthroplan $(BUILD)/anthroplan
+	/usr/bin/python3 experiments/verify_records.py out/experiments/$(PROFILE)/records.jsonl --anthroplan $(BUILD)/anthroplan --build-dir $(BUILD) --jobs $(JOBS) > out/experiments/$(PROFILE)/verified.txt || { cat out/experiments/$(PROFILE)/verified.txt; exit 1; }
+	@tail -1 out/experiments/$(PROFILE)/verified.txt
 	/usr/bin/python3 analysis/sweep_table.py out/experiments/$(PROFILE)/records.jsonl -o out/experiments/$(PROFILE)/table.md
 	/usr/bin/python3 experiments/ompl_benchmark_logs.py out/experiments/$(PROFILE)/records.jsonl --sweep experiments/$(PROFILE).yaml -o out/experiments/$(PROFILE)/ompl_logs
 	/usr/bin/python3 analysis/success_plot.py out/experiments/$(PROFILE)/records.jsonl --title "$(PROFILE) sweep" -o out/experiments/$(PROFILE)/success.png
