@@ -15,6 +15,7 @@ import subprocess
 import sys
 
 from ablation_common import ROOT, RecordError, latex_escape, load_records, provenance, succeeded
+from records import local_problem
 
 
 def main(argv=None):
@@ -47,7 +48,12 @@ def main(argv=None):
         print(f"fig_filmstrip: {record}: the run's result record is missing", file=sys.stderr)
         return 2
     os.makedirs(os.path.dirname(os.path.abspath(a.output)), exist_ok=True)
-    cmd = [a.anthroplan, "render", record, "-o", a.output, "--frames", str(a.frames), "--size", a.size]
+    # The problem as this checkout has it (the record may name another checkout's copy).
+    problem = local_problem(match[0]["problem"])
+    if problem is None:
+        print(f"fig_filmstrip: {match[0]['problem']}: the run's problem is not to be found here", file=sys.stderr)
+        return 2
+    cmd = [a.anthroplan, "render", record, problem, "-o", a.output, "--frames", str(a.frames), "--size", a.size]
     code = subprocess.run(cmd, cwd=ROOT).returncode
     if code == 0:  # the picture's provenance, for a caption: STEM.provenance.tex
         text = (f"run {run['id']} ({run['problem']}, {run['planner']}, setting {run['setting']}, seed {run['seed']}); "

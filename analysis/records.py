@@ -10,9 +10,13 @@ A line of records.jsonl is one result record (FORMATS.md) with the run's identit
     succeeded(record)   -> True iff status is "solved" and metrics.certified is true
     time_to_solution(record) -> times_s.total (s, the whole time: planning, smoothing, certifying)
     time_limit(records) -> the largest settings.time_limit_s (s) of the records, or None
+    local_problem(named) -> the problem file a record names, in this checkout (None when not found)
 """
 import json
 import numbers
+import os
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 # FORMATS.md's statuses, and the runner's "crashed" (a process that crashed, ran out of memory or hung).
 STATUSES = ("solved", "no_path", "start_in_collision", "goal_in_collision", "timeout", "crashed")
@@ -93,3 +97,12 @@ def time_limit(records):
     limits = [r["settings"]["time_limit_s"] for _, r in records
               if isinstance(r.get("settings"), dict) and is_number(r["settings"].get("time_limit_s"))]
     return max(limits) if limits else None
+
+
+def local_problem(named):
+    """The file a record's `problem` names, looked up as given, then from the repository root, then, for a path
+    into another checkout's data/ (records made elsewhere), in this checkout's data/. None when none exists."""
+    candidates = [named, os.path.join(ROOT, named)]
+    if "/data/" in named:
+        candidates.append(os.path.join(ROOT, "data", named.split("/data/", 1)[1]))
+    return next((c for c in candidates if os.path.isfile(c)), None)

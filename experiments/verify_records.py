@@ -28,7 +28,9 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "experiments"))
+sys.path.insert(0, os.path.join(ROOT, "analysis"))
 import run_sweep  # noqa: E402
+from records import local_problem  # noqa: E402
 
 
 class VerifyError(Exception):
@@ -68,13 +70,8 @@ def problem_args(record, build_dir):
     if m and os.path.basename(named) == f"request{m['n']}.yaml":
         args = run_sweep.mbm_problem_args(build_dir, m["set"], int(m["n"]))
         return args if all(os.path.isfile(a) for a in args[1::2]) else None
-    candidates = [named, os.path.join(ROOT, named)]
-    if "/data/" in named:  # recorded in another checkout: the same file in this one
-        candidates.append(os.path.join(ROOT, "data", named.split("/data/", 1)[1]))
-    for c in candidates:
-        if os.path.isfile(c):
-            return [c]
-    return None
+    path = local_problem(named)
+    return [path] if path else None
 
 
 def replay(binary, number, record, args, step, scratch):

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "collision/exact_replay.h"
+#include "collision/path_certificate.h"
 #include "scene/problem.h"
 #include "test_support.h"
 
@@ -136,6 +139,44 @@ TEST(ExactReplay, RefusesPointsOfTheWrongSizeNonFiniteOnesAndReplaysTooLongToRun
   EXPECT_THROW(replay_exactly(*h.world, a, h.problem.goal, {a, h.problem.goal}, tiny), std::invalid_argument);
   tiny.step = 0;
   EXPECT_THROW(replay_exactly(*h.world, a, a, {a}, tiny), std::invalid_argument);
+}
+
+TEST(ExactReplay, AndTheCertificateFindTheCollisionThatLiesBetweenChecksAtTheStep) {
+  // A segment of a smoothed path that the certificate once passed, its discrete checks (pieces no longer than
+  // the step: ends and midpoints 3.2 mrad apart) all free, while a gripper meets the torso between them, where
+  // a replay at 0.01 rad lands. The certificate now halves such pieces further and finds it.
+  const Problem p = load_problem(test::kData + "/generated/bomb_shelves-medium/0003.yaml");
+  const Figure& f = *p.figure;
+  std::ifstream in(test::kTestData + "/certificate/bomb_shelves_0003_thin_collision.txt");
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  std::istringstream names(lines[0]);
+  std::vector<int> dof;
+  for (std::string name; names >> name;) dof.push_back(f.find_dof(name));
+  ASSERT_EQ(static_cast<int>(dof.size()), f.dof_count());
+  std::vector<Eigen::VectorXd> q(2, Eigen::VectorXd(f.dof_count()));
+  for (int k = 0; k < 2; ++k) {
+    std::istringstream values(lines[1 + k]);
+    for (int d : dof) {
+      ASSERT_GE(d, 0);
+      values >> q[k][d];
+    }
+  }
+  const CollisionWorld world(f, p.scene.environment, p.scene.allowed);
+  const ReplayReport r = replay_exactly(world, q[0], q[1], q);
+  ASSERT_GT(r.colliding_configurations, 0u);
+  ASSERT_FALSE(r.contacts.empty());
+  EXPECT_EQ(world.describe(r.contacts.front()), "torso - r_gripper");
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  const SegmentCertificate c = certifier.segment(q[0], q[1]);
+  EXPECT_FALSE(c.free);
+  FigureState state;
+  forward_kinematics(f, q[0] + c.collision_at * (q[1] - q[0]), state);
+  EXPECT_TRUE(world.in_collision_exact(state, world.full_query()));
+  EXPECT_FALSE(certify_trajectory(certifier, q).certified);
 }
 
 }  // namespace
