@@ -23,6 +23,15 @@ inline std::string mbm_request(const std::string& dir, int n) {
   return dir + buf;
 }
 
+/// A shipped problem (data/problems/NAME.yaml) and its collision world.
+struct ShippedProblem {
+  Problem problem;
+  std::unique_ptr<CollisionWorld> world;
+  explicit ShippedProblem(const std::string& name)
+      : problem(load_problem(kData + "/problems/" + name + ".yaml")),
+        world(std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed)) {}
+};
+
 inline Problem baxter_problem(const std::string& dir, int n) {
   FigureSource fs;
   fs.urdf_path = kBaxterMbmUrdf;

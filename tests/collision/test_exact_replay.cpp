@@ -9,24 +9,18 @@
 
 #include "collision/exact_replay.h"
 #include "collision/path_certificate.h"
-#include "scene/problem.h"
-#include "test_support.h"
+#include "collision_fixtures.h"
 
 namespace anthroplan {
 namespace {
 
-struct Loaded {
-  Problem problem;
-  std::unique_ptr<CollisionWorld> world;
-  explicit Loaded(const std::string& name) : problem(load_problem(test::kData + "/problems/" + name + ".yaml")) {
-    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
-  }
-  bool collides(const Eigen::VectorXd& q) const {
-    FigureState state;
-    forward_kinematics(*problem.figure, q, state);
-    return world->in_collision_exact(state, world->full_query());
-  }
-};
+using test::ShippedProblem;
+
+bool collides(const ShippedProblem& h, const Eigen::VectorXd& q) {
+  FigureState state;
+  forward_kinematics(*h.problem.figure, q, state);
+  return h.world->in_collision_exact(state, h.world->full_query());
+}
 
 size_t expected_configurations(const std::vector<Eigen::VectorXd>& path, double step) {
   size_t n = 1;
@@ -37,7 +31,7 @@ size_t expected_configurations(const std::vector<Eigen::VectorXd>& path, double 
 
 TEST(ExactReplay, AStraightMotionThroughFreeSpaceHoldsEveryClaim) {
   // human_simple's straight start-goal motion is what the planner returns for it (the direct motion).
-  const Loaded h("human_simple");
+  const ShippedProblem h("human_simple");
   const std::vector<Eigen::VectorXd> path{h.problem.start, h.problem.goal};
   const ReplayReport r = replay_exactly(*h.world, h.problem.start, h.problem.goal, path);
   EXPECT_TRUE(r.valid(1e-6));
@@ -60,7 +54,7 @@ TEST(ExactReplay, AStraightMotionThroughFreeSpaceHoldsEveryClaim) {
 
 TEST(ExactReplay, FindsTheFirstCollidingConfigurationOfAMotionThroughAShelfAndNamesThePairs) {
   // human_clutter's straight motion takes the hands through a shelf board (the planner goes round it).
-  const Loaded h("human_clutter");
+  const ShippedProblem h("human_clutter");
   const Eigen::VectorXd mid = 0.5 * (h.problem.start + h.problem.goal);
   const std::vector<Eigen::VectorXd> path{h.problem.start, mid, h.problem.goal};
   const ReplayReport r = replay_exactly(*h.world, h.problem.start, h.problem.goal, path);
@@ -73,10 +67,10 @@ TEST(ExactReplay, FindsTheFirstCollidingConfigurationOfAMotionThroughAShelfAndNa
   const double pieces = std::ceil((path[k + 1] - path[k]).cwiseAbs().maxCoeff() / 0.01);
   const double j = std::round(r.collision_at * pieces);
   EXPECT_NEAR(r.collision_at * pieces, j, 1e-9);
-  EXPECT_TRUE(h.collides(path[k] + (j / pieces) * (path[k + 1] - path[k])));
+  EXPECT_TRUE(collides(h, path[k] + (j / pieces) * (path[k + 1] - path[k])));
   const Eigen::VectorXd before = j > 1 ? Eigen::VectorXd(path[k] + ((j - 1) / pieces) * (path[k + 1] - path[k]))
                                        : path[k];
-  EXPECT_FALSE(h.collides(before));
+  EXPECT_FALSE(collides(h, before));
   ASSERT_FALSE(r.contacts.empty());
   for (const Contact& c : r.contacts) {
     const std::string pair = h.world->describe(c);
@@ -97,7 +91,7 @@ TEST(ExactReplay, FindsTheFirstCollidingConfigurationOfAMotionThroughAShelfAndNa
 }
 
 TEST(ExactReplay, ReportsEndsAwayFromTheStartAndGoalAndPointsOutsideTheLimits) {
-  const Loaded h("human_simple");
+  const ShippedProblem h("human_simple");
   const Figure& f = *h.problem.figure;
   std::vector<Eigen::VectorXd> path{h.problem.start, h.problem.goal};
   path.back()[4] += 2e-6;  // beyond the 1e-6 tolerance
@@ -127,7 +121,7 @@ TEST(ExactReplay, ReportsEndsAwayFromTheStartAndGoalAndPointsOutsideTheLimits) {
 }
 
 TEST(ExactReplay, RefusesPointsOfTheWrongSizeNonFiniteOnesAndReplaysTooLongToRun) {
-  const Loaded h("human_simple");
+  const ShippedProblem h("human_simple");
   const Eigen::VectorXd& a = h.problem.start;
   EXPECT_THROW(replay_exactly(*h.world, a, a, {a, Eigen::VectorXd::Zero(a.size() - 1)}), std::invalid_argument);
   Eigen::VectorXd nan = a;

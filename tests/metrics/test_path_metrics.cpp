@@ -5,19 +5,12 @@
 #include <cmath>
 
 #include "metrics/path_metrics.h"
-#include "scene/problem.h"
-#include "test_support.h"
+#include "collision/collision_fixtures.h"
 
 namespace anthroplan {
 namespace {
 
-struct Loaded {
-  Problem problem;
-  std::unique_ptr<CollisionWorld> world;
-  explicit Loaded(const std::string& name) : problem(load_problem(test::kData + "/problems/" + name + ".yaml")) {
-    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
-  }
-};
+using test::ShippedProblem;
 
 /// The exact least distance from any link with geometry to the environment at q (CGAL, every link).
 double exact_clearance(const CollisionWorld& world, const Eigen::VectorXd& q) {
@@ -30,7 +23,7 @@ double exact_clearance(const CollisionWorld& world, const Eigen::VectorXd& q) {
 
 TEST(PathMetrics, LengthReversalsAndDurationOfAStepOutAndBack) {
   // One joint out by 0.3 rad and back: length 0.6, one reversal, duration 0.6 rad at its velocity limit.
-  const Loaded s("bomb_robot_simple");
+  const ShippedProblem s("bomb_robot_simple");
   const Figure& f = *s.problem.figure;
   const int d = f.find_dof("r_arm_1");
   Eigen::VectorXd out = s.problem.start;
@@ -47,7 +40,7 @@ TEST(PathMetrics, LeastClearanceIsALowerBoundWithinItsStatedWidthOfTheExactOne) 
   // edge-edge pair) and within kMinClearanceTolerance_m of it; the mean within kClearanceTolerance_m.
   for (const char* name : {"bomb_robot_simple", "human_clutter"}) {
     SCOPED_TRACE(name);
-    const Loaded s(name);
+    const ShippedProblem s(name);
     std::vector<Eigen::VectorXd> path;
     for (int k = 0; k <= 6; ++k) path.push_back(s.problem.start + (s.problem.goal - s.problem.start) * (k / 12.0));
     double least = std::numeric_limits<double>::infinity(), sum = 0;
