@@ -12,12 +12,6 @@ namespace anthroplan {
 
 namespace {
 
-/// The pieces segment a -> b is cut into: the fewest equal ones no longer than `step` on any joint.
-size_t pieces_of(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step) {
-  const double longest = (b - a).cwiseAbs().maxCoeff();
-  return std::max<size_t>(1, static_cast<size_t>(std::ceil(longest / step)));
-}
-
 /// What one segment's configurations showed (the first point's own check counts on segment 0).
 struct SegmentReplay {
   size_t configurations = 0, colliding = 0;
@@ -68,7 +62,7 @@ ReplayReport replay_exactly(const CollisionWorld& world, const Eigen::VectorXd& 
   std::vector<size_t> pieces(segments);
   double total = 1;
   for (size_t k = 0; k < segments; ++k) {
-    pieces[k] = pieces_of(trajectory[k], trajectory[k + 1], settings.step);
+    pieces[k] = segment_pieces(trajectory[k], trajectory[k + 1], settings.step);
     total += static_cast<double>(pieces[k]);
   }
   if (total > settings.max_configurations)

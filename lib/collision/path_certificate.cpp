@@ -239,14 +239,19 @@ double path_length(const std::vector<Eigen::VectorXd>& path) {
   return length;
 }
 
+size_t segment_pieces(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step, bool euclidean) {
+  const Eigen::VectorXd d = b - a;
+  const double len = euclidean ? d.norm() : d.cwiseAbs().maxCoeff();
+  return std::max<size_t>(1, static_cast<size_t>(std::ceil(len / step - 1e-12)));
+}
+
 std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean) {
   if (path.empty()) return {};
   std::vector<Eigen::VectorXd> out{path.front()};
   for (size_t i = 1; i < path.size(); ++i) {
     const Eigen::VectorXd d = path[i] - path[i - 1];
-    const double len = euclidean ? d.norm() : d.cwiseAbs().maxCoeff();
-    const int pieces = std::max(1, static_cast<int>(std::ceil(len / step - 1e-12)));
-    for (int k = 1; k <= pieces; ++k) out.push_back(path[i - 1] + d * (static_cast<double>(k) / pieces));
+    const size_t pieces = segment_pieces(path[i - 1], path[i], step, euclidean);
+    for (size_t k = 1; k <= pieces; ++k) out.push_back(path[i - 1] + d * (static_cast<double>(k) / pieces));
     out.back() = path[i];
   }
   return out;

@@ -86,6 +86,10 @@ TrajectoryCertificate certify_trajectory(const PathCertifier& certifier, const s
 /// translations in m).
 double path_length(const std::vector<Eigen::VectorXd>& path);
 
+/// The fewest equal pieces, at least one, that cut the straight segment a -> b into pieces no longer than
+/// `step`: in every joint (max norm), or with `euclidean`, in the joint-space norm.
+size_t segment_pieces(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step, bool euclidean = false);
+
 /// The same straight segments split into equal pieces no longer than `step`: in every joint (max norm), or
 /// with `euclidean`, in the joint-space norm. The motion is unchanged, so a certified path stays certified.
 std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& path, double step, bool euclidean = false);
