@@ -113,7 +113,7 @@ class Planner {
     // grids (MotionBenchMaker bookshelf easy 1-100, lazy cells: 94 solved with one re-plan, 100 with three).
     GroupSearchSettings search = settings_.search;
     resolution_ = settings_.resolution;
-    for (int attempt = 0; attempt < 4; ++attempt) {
+    for (int attempt = 0; attempt < kMaxPlanAttempts; ++attempt) {
       // Work of earlier attempts still counts in the times and counts reported.
       PlanResult next;
       next.time_cspace_s = r.time_cspace_s;
@@ -131,6 +131,7 @@ class Planner {
       r.status = "no_path";
       r.failure_reason = "trajectory failed certification at step " + std::to_string(settings_.certify_step) + " (" +
                          certification_failure_ + ")";
+      if (attempt + 1 == kMaxPlanAttempts) break;  // no re-plan follows (nor a progress line saying one does)
       if (attempt == 0) search.clearance_cells += 2;
       else resolution_ = resolution_ * 3 / 2;
       if (settings_.progress)
@@ -923,6 +924,8 @@ class Planner {
   std::unique_ptr<Figure> proxy_figure_;
   std::unique_ptr<CollisionWorld> proxy_world_;
   int resolution_ = 0;  ///< cells per axis of the current attempt
+  /// Plans of one problem at most: the first and three re-plans after certification failures.
+  static constexpr int kMaxPlanAttempts = 4;
 };
 
 }  // namespace
