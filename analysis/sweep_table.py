@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Turns a sweep's records (experiments/run_sweep.py: records.jsonl) into a table, Markdown or LaTeX.
 
-Usage: sweep_table.py RECORDS.jsonl [--latex] [--budgets 1,5,10] [--by-set] [-o FILE]
+Usage: sweep_table.py RECORDS.jsonl[.gz] [--latex] [--budgets 1,5,10] [--by-set] [-o FILE]
 
 Per problem and planner (and setting, when there are several): runs, the share solved with a certified
 trajectory within each time budget (s, whole planning time), the median time of the solved runs, and the
@@ -11,6 +11,7 @@ With --by-set, the problems of a set (MotionBenchMaker or generated: named SET/N
 """
 import argparse
 import collections
+import gzip
 import json
 import statistics
 import sys
@@ -18,7 +19,7 @@ import sys
 
 def load(path):
     records = []
-    with open(path) as f:
+    with (gzip.open(path, "rt") if path.endswith(".gz") else open(path)) as f:
         for n, line in enumerate(f, 1):
             line = line.strip()
             if not line:

@@ -3,6 +3,7 @@
 
 Usage: test_sweep.py ANTHROPLAN_BINARY
 """
+import gzip
 import json
 import os
 import subprocess
@@ -83,6 +84,11 @@ def main():
         check(table.returncode == 0 and "| human_simple | cgroups [default] | 1 | 1/1 |" in table.stdout, f"table: {table.stdout}{table.stderr}")
         latex = run("analysis/sweep_table.py", os.path.join(out, "records.jsonl"), "--latex")
         check("\\begin{tabular}" in latex.stdout, "LaTeX table expected")
+        # Records kept gzipped (results/) give the same table.
+        with open(os.path.join(out, "records.jsonl"), "rb") as f, gzip.open(os.path.join(tmp, "records.jsonl.gz"), "wb") as g:
+            g.write(f.read())
+        zipped = run("analysis/sweep_table.py", os.path.join(tmp, "records.jsonl.gz"))
+        check(zipped.returncode == 0 and zipped.stdout == table.stdout, f"gzipped records: {zipped.stderr}")
         # A binary that cannot start stops the sweep (exit 2, nothing recorded for it), not every run.
         missing = run("experiments/run_sweep.py", sweep, "--out", os.path.join(tmp, "missing"), "--anthroplan",
                       os.path.join(tmp, "no-such-binary"), "--quiet")
