@@ -43,6 +43,9 @@ anthroplan_test(test_baselines SOURCES baselines/test_ompl_planner.cpp LIBS anth
 # The experiment runner end to end (Debian's python3 with python3-yaml).
 add_test(NAME Experiments.SweepRecordsResumesAndTabulates
   COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_sweep.py $<TARGET_FILE:anthroplan>)
+# The shipped sweeps (experiments/*.yaml) load and expand; the comparison sweeps run every OMPL planner, ten seeds.
+add_test(NAME Experiments.ShippedSweepsLoadAndCompareEveryPlanner
+  COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/experiments/test_sweep_files.py ${CMAKE_BINARY_DIR} $<TARGET_FILE:anthroplan>)
 # The sweep's exports and workflow (python3-matplotlib, snakemake): OMPL benchmark logs read back as OMPL's
 # ompl_benchmark_statistics.py reads them, the success plot, and the Snakemake workflow (dry runs of both profiles,
 # then a tiny sweep under each).
