@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The sweeps shipped in experiments/*.yaml: each loads (experiments/run_sweep.py), names problems that exist,
 and expands to problems x planners x settings x seeds runs, each run once. The comparison sweeps (full and
-scenes) run anthroplan against every OMPL planner of lib/baselines with at least ten seeds, as the comparison
+scenes, mbm) run anthroplan against every OMPL planner of lib/baselines with at least ten seeds, as the comparison
 experiment asks.
 
 Usage: test_sweep_files.py BUILD_DIR ANTHROPLAN_BINARY
@@ -52,7 +52,7 @@ def main():
         for label, args in problems:
             files = [a for a in args if a.endswith(".yaml")]
             check(files and all(os.path.isfile(os.path.join(ROOT, f)) for f in files), f"{name}: {label}: missing {files}")
-        if sweep["name"] in ("full", "scenes"):
+        if sweep["name"] in ("full", "scenes", "mbm"):
             planners = {p if isinstance(p, str) else p["planner"] for p in sweep["planners"]}
             check(known <= planners, f"{name}: lacks {sorted(known - planners)}")
             check("cgroups" in planners, f"{name}: lacks anthroplan")
