@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The sweeps shipped in experiments/*.yaml: each loads (experiments/run_sweep.py), names problems that exist,
-and expands to problems x planners x settings x seeds runs, each run once. The comparison sweeps (full and
-scenes, mbm) run anthroplan against every OMPL planner of lib/baselines with at least ten seeds, as the comparison
+and expands to problems x planners x settings x seeds runs, each run once. The comparison sweeps (full,
+scenes and mbm) run anthroplan against every OMPL planner of lib/baselines with at least ten seeds, as the comparison
 experiment asks.
 
 Usage: test_sweep_files.py BUILD_DIR ANTHROPLAN_BINARY
