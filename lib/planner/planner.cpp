@@ -108,12 +108,18 @@ class Planner {
   void plan_by_groups(PlanResult& r, Clock::time_point t0) {
     assumed_failures_.clear();
     // Certification failures (after local repair, when on) re-plan with more clearance, then with finer grids
-    // (cell centres are what the groups test; finer cells leave less between them), at most three times. A
-    // grasp's goal a few millimetres from the object defeats the repair's windows more often than the finer
-    // grids (MotionBenchMaker bookshelf easy 1-100, lazy cells: 94 solved with one re-plan, 100 with three).
-    GroupSearchSettings search = settings_.search;
-    resolution_ = settings_.resolution;
-    for (int attempt = 0; attempt < kMaxPlanAttempts; ++attempt) {
+    // (cell centres are what the groups test; finer cells leave less between them), three times. A grasp's
+    // goal a few millimetres from the object defeats the repair's windows more often than the finer grids
+    // (MotionBenchMaker bookshelf easy 1-100, lazy cells: 94 solved with one re-plan, 100 with three). Then the
+    // same four plans with the other search (the cell search with lazy evaluation for the region search, the
+    // region search for the cell search): the two lead the groups along different paths, and where one leaves
+    // a later group no way the other often does (MotionBenchMaker easy 0001 with lazy cells, seeds 3, 4, 5, 8
+    // and 9: solved by the region search's first plan; generated human_shelves hard 0000 with regions: by the
+    // cell search's third). A temporal parameter searches cells either way: it has no other search to try.
+    // The time limit ends them where it comes first.
+    const int attempts = settings_.search.temporal ? kPlansPerSearch : 2 * kPlansPerSearch;
+    GroupSearchSettings search;
+    for (int attempt = 0; attempt < attempts; ++attempt) {
       // Work of earlier attempts still counts in the times and counts reported.
       PlanResult next;
       next.time_cspace_s = r.time_cspace_s;
@@ -123,6 +129,18 @@ class Planner {
       const std::string earlier = r.failure_reason;
       r = std::move(next);
       assumed_failures_.clear();
+      const int variant = attempt % kPlansPerSearch;
+      search = attempt < kPlansPerSearch ? settings_.search : other_search(settings_.search);
+      if (variant > 0) search.clearance_cells += 2;
+      resolution_ = settings_.resolution;
+      for (int finer = 1; finer < variant; ++finer) resolution_ = resolution_ * 3 / 2;
+      if (attempt > 0 && settings_.progress)
+        settings_.progress("certification failed (" + certification_failure_ + "); re-planning with " +
+                           (attempt < kPlansPerSearch                               ? ""
+                            : search.search == GroupSearchSettings::Search::cells ? "the cell search (lazy), "
+                                                                                  : "the region search, ") +
+                           "clearance " + std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) +
+                           " cells per axis");
       plan_groups(search, r, t0);
       if (r.status == "timeout" && attempt > 0) r.failure_reason += " while re-planning after: " + earlier;
       if (r.status != "solved") break;
@@ -131,12 +149,6 @@ class Planner {
       r.status = "no_path";
       r.failure_reason = "trajectory failed certification at step " + std::to_string(settings_.certify_step) + " (" +
                          certification_failure_ + ")";
-      if (attempt + 1 == kMaxPlanAttempts) break;  // no re-plan follows (nor a progress line saying one does)
-      if (attempt == 0) search.clearance_cells += 2;
-      else resolution_ = resolution_ * 3 / 2;
-      if (settings_.progress)
-        settings_.progress("certification failed (" + certification_failure_ + "); re-planning with clearance " +
-                           std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) + " cells per axis");
     }
     if (r.status != "solved" && !assumed_failures_.empty()) {
       std::string groups;
@@ -924,8 +936,21 @@ class Planner {
   std::unique_ptr<Figure> proxy_figure_;
   std::unique_ptr<CollisionWorld> proxy_world_;
   int resolution_ = 0;  ///< cells per axis of the current attempt
-  /// Plans of one problem at most: the first and three re-plans after certification failures.
-  static constexpr int kMaxPlanAttempts = 4;
+  /// Plans of one problem with one search at most: the first and three re-plans after certification failures,
+  /// with more clearance and then finer grids (plan_by_groups); as many again with the other search.
+  static constexpr int kPlansPerSearch = 4;
+  /// The search that the last re-plan tries: regions for cells, and cells (lazy: the same path as eager,
+  /// classifying less) for regions.
+  static GroupSearchSettings other_search(GroupSearchSettings s) {
+    if (s.search == GroupSearchSettings::Search::cells) {
+      s.search = GroupSearchSettings::Search::regions;
+      s.evaluation = GroupSearchSettings::Evaluation::eager;
+    } else {
+      s.search = GroupSearchSettings::Search::cells;
+      s.evaluation = GroupSearchSettings::Evaluation::lazy;
+    }
+    return s;
+  }
 };
 
 }  // namespace

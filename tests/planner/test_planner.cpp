@@ -212,6 +212,41 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   EXPECT_TRUE(replanned_at("re-planning with clearance 4, 48 cells per axis"));
 }
 
+TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAgain) {
+  // MotionBenchMaker bookshelf easy 0001 with lazy cells and seed 3: in all four plans of the cell search the
+  // left wrist's group finds no way, takes its straight motion, and the local repair cannot fix it; the region
+  // search leads the arm elsewhere, and its first plan certifies. Seed 1's repair succeeds in the cell search.
+  FigureSource fs;
+  fs.urdf_path = test::kBaxterMbmUrdf;
+  fs.srdf_path = test::kBaxterSrdf;
+  const std::string dir = std::string(ANTHROPLAN_MBM_DIR) + "/problems/bookshelf_tall_both_arms_easy_baxter/";
+  const Problem p = assemble_problem(fs, dir + "scene0001.yaml", dir + "request0001.yaml");
+  PlannerSettings s;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.seed = 3;
+  s.time_limit_s = 60;
+  std::vector<std::string> lines;
+  s.progress = [&](const std::string& line) { lines.push_back(line); };
+  auto count = [&](const std::string& what) {
+    return std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  };
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_EQ(r.trajectory.front(), p.start);
+  EXPECT_EQ(r.trajectory.back(), p.goal);
+  EXPECT_EQ(count("re-planning"), 4);
+  EXPECT_EQ(count("re-planning with clearance 4, 72 cells per axis"), 1);
+  EXPECT_EQ(count("re-planning with the region search, clearance 2, 32 cells per axis"), 1);
+  EXPECT_EQ(count("re-planning with the cell search"), 0);
+  // Deterministic: planned again, the same trajectory.
+  lines.clear();
+  const PlanResult again = plan(p, s);
+  ASSERT_EQ(again.status, "solved");
+  EXPECT_EQ(again.trajectory, r.trajectory);
+}
+
 TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {
   // bomb_robot_simple with the cell search: at clearance 2 the base group's only path turns the robot about
   // (yaw to pi and back) to keep two cells from the wall; the path at clearance 1, half as long, drives past.
