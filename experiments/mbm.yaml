@@ -1,4 +1,4 @@
-# The MotionBenchMaker Baxter sets with ten seeds (make experiments PROFILE=mbm): the first five problems of
+# The MotionBenchMaker Baxter sets with ten seeds (make experiments PROFILE=mbm): the first four problems of
 # the bookshelf easy and medium sets (both arms, baxter_mbm.urdf), anthroplan (the region search, and the lazy
 # cell search as cgroups-lazy) against every OMPL planner of the comparison, ten seeds, 10 s per run, the whole
 # time to a certified path with smoothing. About 50 minutes on 2 cores (most OMPL runs go to the limit). The
@@ -8,8 +8,8 @@ name: mbm
 time_limit_s: 10
 memory_limit_mb: 6000
 problems:
-  - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 5}
-  - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 5}
+  - {mbm: bookshelf_tall_both_arms_easy_baxter, first: 4}
+  - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 4}
 planners:
   - cgroups
   - {name: cgroups-lazy, planner: cgroups, args: [--search, cells, --evaluation, lazy]}

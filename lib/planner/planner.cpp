@@ -107,18 +107,18 @@ class Planner {
   /// (the straight motion's certificate) still counts in its times.
   void plan_by_groups(PlanResult& r, Clock::time_point t0) {
     assumed_failures_.clear();
-    // Certification failures (after local repair, when on) re-plan with more clearance, then with finer grids
-    // (cell centres are what the groups test; finer cells leave less between them), three times. A grasp's
-    // goal a few millimetres from the object defeats the repair's windows more often than the finer grids
-    // (MotionBenchMaker bookshelf easy 1-100, lazy cells: 94 solved with one re-plan, 100 with three). Then the
-    // same four plans with the other search (the cell search with lazy evaluation for the region search, the
-    // region search for the cell search): the two lead the groups along different paths, and where one leaves
-    // a later group no way the other often does (MotionBenchMaker easy 0001 with lazy cells, seeds 3, 4, 5, 8
-    // and 9: solved by the region search's first plan; generated human_shelves hard 0000 with regions: by the
-    // cell search's third). A temporal parameter searches cells either way: it has no other search to try.
-    // The time limit ends them where it comes first.
+    // Certification failures (after local repair, when on) re-plan: with 2 cells more clearance, with the
+    // other search (the cell search with lazy evaluation for the region search, the region search for the cell
+    // search) at the settings' clearance and with more, then on grids 1.5 and 2.25 times as fine with each
+    // search in turn (kPlanOrder), while the time limit allows. Finer grids leave less between the cell centres
+    // that the groups test: a grasp's goal a few millimetres from the object defeats the repair's windows more
+    // often than the finer grids. The two searches lead the groups along different paths, and where one leaves
+    // a later group no way the other often does; the other search comes before the finer grids, which cost the
+    // region search most (generated human_aperture medium 0001 and 0002, the region search, seeds 1-10, 10 s:
+    // 12 of 20 solved, against 6 with the other search after all four grids of the first; MotionBenchMaker easy
+    // 0001, lazy cells, seeds 3, 4, 5, 8 and 9: solved by the region search's first plan). A temporal parameter
+    // searches cells either way: it has no other search, and plans four times at most.
     const int attempts = settings_.search.temporal ? kPlansPerSearch : 2 * kPlansPerSearch;
-    GroupSearchSettings search;
     for (int attempt = 0; attempt < attempts; ++attempt) {
       // Work of earlier attempts still counts in the times and counts reported.
       PlanResult next;
@@ -129,14 +129,14 @@ class Planner {
       const std::string earlier = r.failure_reason;
       r = std::move(next);
       assumed_failures_.clear();
-      const int variant = attempt % kPlansPerSearch;
-      search = attempt < kPlansPerSearch ? settings_.search : other_search(settings_.search);
+      const auto [other, variant] = settings_.search.temporal ? PlanVariant{false, attempt} : kPlanOrder[attempt];
+      GroupSearchSettings search = !other ? settings_.search : other_search(settings_.search);
       if (variant > 0) search.clearance_cells += 2;
       resolution_ = settings_.resolution;
       for (int finer = 1; finer < variant; ++finer) resolution_ = resolution_ * 3 / 2;
       if (attempt > 0 && settings_.progress)
         settings_.progress("certification failed (" + certification_failure_ + "); re-planning with " +
-                           (attempt < kPlansPerSearch                               ? ""
+                           (!other                                                  ? ""
                             : search.search == GroupSearchSettings::Search::cells ? "the cell search (lazy), "
                                                                                   : "the region search, ") +
                            "clearance " + std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) +
@@ -939,6 +939,14 @@ class Planner {
   /// Plans of one problem with one search at most: the first and three re-plans after certification failures,
   /// with more clearance and then finer grids (plan_by_groups); as many again with the other search.
   static constexpr int kPlansPerSearch = 4;
+  /// One plan: with the other search or the settings', and its variant: 0 as set, 1 with 2 cells more
+  /// clearance, 2 and 3 with that and grids 1.5 and 2.25 times as fine.
+  struct PlanVariant {
+    bool other;
+    int variant;
+  };
+  static constexpr PlanVariant kPlanOrder[2 * kPlansPerSearch] = {{false, 0}, {false, 1}, {true, 0}, {true, 1},
+                                                                  {false, 2}, {true, 2}, {false, 3}, {true, 3}};
   /// The search that the last re-plan tries: regions for cells, and cells (lazy: the same path as eager,
   /// classifying less) for regions.
   static GroupSearchSettings other_search(GroupSearchSettings s) {

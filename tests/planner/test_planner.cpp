@@ -176,11 +176,12 @@ TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   EXPECT_FALSE(without.failure_reason.empty());
 }
 
-TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
+TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedWithTheOtherSearchOrFinerGrids) {
   // MotionBenchMaker bookshelf easy 0052: the left gripper's goal is millimetres from a can. The groups' path
   // fails its certificate at nine places along the approach. With the default repair budget each is repaired
-  // locally; with a budget of 8 the planner re-plans, and neither more clearance nor local repair fixes the
-  // new path, but the finer grids do.
+  // locally; with a budget of 8 the planner re-plans, and more clearance with local repair does not fix the
+  // new path, but the region search's path does; without the region search (a temporal parameter searches
+  // cells alone), the finer grids do.
   FigureSource fs;
   fs.urdf_path = test::kBaxterMbmUrdf;
   fs.srdf_path = test::kBaxterSrdf;
@@ -209,13 +210,24 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   EXPECT_TRUE(r.certified);
   EXPECT_EQ(r.trajectory.front(), p.start);
   EXPECT_EQ(r.trajectory.back(), p.goal);
+  EXPECT_TRUE(replanned_at("re-planning with clearance 4, 32 cells per axis"));
+  EXPECT_TRUE(replanned_at("re-planning with the region search, clearance 2, 32 cells per axis"));
+  EXPECT_FALSE(replanned_at("48 cells per axis"));
+
+  lines.clear();
+  s.search.temporal = true;
+  const PlanResult temporal = plan(p, s);
+  ASSERT_EQ(temporal.status, "solved") << temporal.failure_reason;
+  EXPECT_TRUE(temporal.certified);
   EXPECT_TRUE(replanned_at("re-planning with clearance 4, 48 cells per axis"));
+  EXPECT_FALSE(replanned_at("region search"));
 }
 
 TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAgain) {
-  // MotionBenchMaker bookshelf easy 0001 with lazy cells and seed 3: in all four plans of the cell search the
-  // left wrist's group finds no way, takes its straight motion, and the local repair cannot fix it; the region
-  // search leads the arm elsewhere, and its first plan certifies. Seed 1's repair succeeds in the cell search.
+  // MotionBenchMaker bookshelf easy 0001 with lazy cells and seed 3: in the cell search's plans (as set, and
+  // with more clearance) the left wrist's group finds no way, takes its straight motion, and the local repair
+  // cannot fix it; the region search leads the arm elsewhere, and its first plan certifies. (Seed 1's repair
+  // succeeds in the cell search's first plan.)
   FigureSource fs;
   fs.urdf_path = test::kBaxterMbmUrdf;
   fs.srdf_path = test::kBaxterSrdf;
@@ -236,8 +248,8 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   EXPECT_TRUE(r.certified);
   EXPECT_EQ(r.trajectory.front(), p.start);
   EXPECT_EQ(r.trajectory.back(), p.goal);
-  EXPECT_EQ(count("re-planning"), 4);
-  EXPECT_EQ(count("re-planning with clearance 4, 72 cells per axis"), 1);
+  EXPECT_EQ(count("re-planning"), 2);
+  EXPECT_EQ(count("re-planning with clearance 4, 32 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the region search, clearance 2, 32 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the cell search"), 0);
   // Deterministic: planned again, the same trajectory.
