@@ -46,6 +46,8 @@ const char* kHelp =
     "  --repair on|off            a group with no path takes its straight motion, and certificate failures are\n"
     "                             repaired locally by a seeded RRT-Connect (default on)\n"
     "  --repair-budget N          local repairs of one trajectory before the planner re-plans (default 32)\n"
+    "  --replan-other-search on|off  re-plans after failed certificates also try the other search (lazy cells\n"
+    "                             for regions, regions for cells) before finer grids (default on)\n"
     "  --block-classification on|off  settle blocks of cells at once by the motion bound (default on)\n"
     "  --direct-first on|off      first offer the straight start-goal motion to the certificate; when it\n"
     "                             passes, no group is searched (default on; off: the paper's groups alone)\n"
@@ -145,6 +147,7 @@ int plan_command(const std::vector<std::string>& args) {
       }
       else if (a == "--block-classification") settings.block_classification = on_off(a, value());
       else if (a == "--direct-first") settings.direct_first = on_off(a, value());
+      else if (a == "--replan-other-search") settings.replan_other_search = on_off(a, value());
       else if (a == "--backtracks") {
         settings.backtrack_budget = option_int(a, value());
         if (settings.backtrack_budget < 0) throw std::invalid_argument("--backtracks must be >= 0");

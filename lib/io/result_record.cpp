@@ -71,6 +71,7 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("lookahead_budget").value(settings.lookahead_cell_fraction);
   j.key("repair").value(settings.repair);
   j.key("repair_budget").value(settings.repair_budget);  // beyond FORMATS.md
+  j.key("replan_other_search").value(settings.replan_other_search);  // beyond FORMATS.md
   j.key("block_classification").value(settings.block_classification);
   j.key("direct_first").value(settings.direct_first);
   j.key("playback_step").value(settings.playback_step);
@@ -103,7 +104,18 @@ std::string result_record_json(const Problem& problem, const std::string& proble
   j.key("regions").value(r.regions);
   j.key("backtracks").value(r.backtracks);
   j.key("direct").value(r.direct);  // beyond FORMATS.md: the straight start-goal motion was the plan
+  // Beyond FORMATS.md: the plans made by groups, and the settings of the last (the trajectory's) where it
+  // differs from the record's settings (a re-plan).
+  j.key("plans").value(r.plans);
   j.end_object();
+  if (r.plans > 1) {
+    j.key("last_plan").begin_object();
+    j.key("search").value(search_name(r.last_plan_search.search));
+    j.key("evaluation").value(evaluation_name(r.last_plan_search.evaluation));
+    j.key("clearance_cells").value(r.last_plan_search.clearance_cells);
+    j.key("resolution").value(r.last_plan_resolution);
+    j.end_object();
+  }
   j.key("metrics").begin_object();
   const bool solved = r.status == "solved";
   write_metrics(j, r.metrics, solved);

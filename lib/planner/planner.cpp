@@ -117,8 +117,10 @@ class Planner {
     // region search most (generated human_aperture medium 0001 and 0002, the region search, seeds 1-10, 10 s:
     // 12 of 20 solved, against 6 with the other search after all four grids of the first; MotionBenchMaker easy
     // 0001, lazy cells, seeds 3, 4, 5, 8 and 9: solved by the region search's first plan). A temporal parameter
-    // searches cells either way: it has no other search, and plans four times at most.
-    const int attempts = settings_.search.temporal ? kPlansPerSearch : 2 * kPlansPerSearch;
+    // searches cells either way: it has no other search, and plans four times at most, as without
+    // replan_other_search.
+    const bool one_search = settings_.search.temporal || !settings_.replan_other_search;
+    const int attempts = one_search ? kPlansPerSearch : 2 * kPlansPerSearch;
     for (int attempt = 0; attempt < attempts; ++attempt) {
       // Work of earlier attempts still counts in the times and counts reported.
       PlanResult next;
@@ -129,7 +131,7 @@ class Planner {
       const std::string earlier = r.failure_reason;
       r = std::move(next);
       assumed_failures_.clear();
-      const auto [other, variant] = settings_.search.temporal ? PlanVariant{false, attempt} : kPlanOrder[attempt];
+      const auto [other, variant] = one_search ? PlanVariant{false, attempt} : kPlanOrder[attempt];
       GroupSearchSettings search = !other ? settings_.search : other_search(settings_.search);
       if (variant > 0) search.clearance_cells += 2;
       resolution_ = settings_.resolution;
@@ -141,6 +143,9 @@ class Planner {
                                                                                   : "the region search, ") +
                            "clearance " + std::to_string(search.clearance_cells) + ", " + std::to_string(resolution_) +
                            " cells per axis");
+      r.plans = attempt + 1;
+      r.last_plan_search = search;
+      r.last_plan_resolution = resolution_;
       plan_groups(search, r, t0);
       if (r.status == "timeout" && attempt > 0) r.failure_reason += " while re-planning after: " + earlier;
       if (r.status != "solved") break;
@@ -947,8 +952,8 @@ class Planner {
   };
   static constexpr PlanVariant kPlanOrder[2 * kPlansPerSearch] = {{false, 0}, {false, 1}, {true, 0}, {true, 1},
                                                                   {false, 2}, {true, 2}, {false, 3}, {true, 3}};
-  /// The search that the last re-plan tries: regions for cells, and cells (lazy: the same path as eager,
-  /// classifying less) for regions.
+  /// The search that re-plans try besides the settings': regions for cells, and cells (lazy: the same path
+  /// as eager, classifying less) for regions.
   static GroupSearchSettings other_search(GroupSearchSettings s) {
     if (s.search == GroupSearchSettings::Search::cells) {
       s.search = GroupSearchSettings::Search::regions;

@@ -61,6 +61,11 @@ struct PlannerSettings {
   /// places along the stretch, each repaired in a small window: MotionBenchMaker bookshelf easy 1-100 with
   /// the region search needed up to 18 (at 8, ten of them re-planned, on grids of up to 72^3 cells).
   int repair_budget = 32;
+  /// Beyond the paper: re-plans after certification failures also try the other search (the cell search
+  /// with lazy evaluation for the region search, the region search for the cell search), before the finer
+  /// grids (planner.cpp, plan_by_groups). Off: every plan searches as `search` says (for ablations of the
+  /// searches).
+  bool replan_other_search = true;
   /// Beyond the paper: before any group is searched, the straight joint-space motion from start to goal is
   /// offered to the certificate; when it passes, it is the plan (no grid is built). Off: the groups always
   /// plan (the paper's algorithm alone).
@@ -100,6 +105,11 @@ struct PlanResult {
   double certified_max_step = 0.0;    ///< largest step checked discretely; 0 when continuous
   int repairs = 0;                    ///< segments replaced by local repair after a failed certificate
   bool direct = false;                ///< the straight start-goal motion was certified (direct_first): no groups
+  /// Plans made by groups (the first and its re-plans; 0 when the straight motion was the plan), and the
+  /// search, evaluation, clearance and resolution of the last of them (the one the trajectory comes from).
+  int plans = 0;
+  GroupSearchSettings last_plan_search;
+  int last_plan_resolution = 0;
   double time_total_s = 0, time_cspace_s = 0, time_search_s = 0, time_certify_s = 0;  ///< cspace: eager classification
   uint64_t collision_checks = 0;
   int64_t cells = 0;

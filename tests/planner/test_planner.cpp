@@ -252,11 +252,26 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   EXPECT_EQ(count("re-planning with clearance 4, 32 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the region search, clearance 2, 32 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the cell search"), 0);
+  EXPECT_EQ(r.plans, 3);
+  EXPECT_EQ(r.last_plan_search.search, GroupSearchSettings::Search::regions);
+  EXPECT_EQ(r.last_plan_search.evaluation, GroupSearchSettings::Evaluation::eager);
+  EXPECT_EQ(r.last_plan_search.clearance_cells, 2);
+  EXPECT_EQ(r.last_plan_resolution, 32);
   // Deterministic: planned again, the same trajectory.
   lines.clear();
   const PlanResult again = plan(p, s);
   ASSERT_EQ(again.status, "solved");
   EXPECT_EQ(again.trajectory, r.trajectory);
+  // Without the other search every plan is the cell search's: clearance, then finer grids, four at most.
+  lines.clear();
+  s.replan_other_search = false;
+  const PlanResult alone = plan(p, s);
+  EXPECT_EQ(count("region search"), 0);
+  EXPECT_LE(alone.plans, 4);
+  EXPECT_EQ(alone.last_plan_search.search, GroupSearchSettings::Search::cells);
+  if (alone.plans > 2) {
+    EXPECT_EQ(count("re-planning with clearance 4, 48 cells per axis"), 1);
+  }
 }
 
 TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {

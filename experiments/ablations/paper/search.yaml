@@ -1,4 +1,5 @@
 # Ablation (search, paper profile): Cspace evaluation and search: region-graph A* (eager, the default), cell A* eager, cell A* lazy.
+# Each variant re-plans with its own search alone (--replan-other-search off), so that it stays what it says.
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
 # problems of both sets, one seed, 10 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
 # eight cgroups ablations. One seed: the planner's own path does not depend on it (the seed
@@ -29,7 +30,7 @@ problems:
   - {mbm: bookshelf_tall_both_arms_medium_baxter, first: 5}
 planners: [cgroups]
 settings:
-  - {label: regions-eager, args: [--search, regions, --evaluation, eager]}
-  - {label: cells-eager, args: [--search, cells, --evaluation, eager]}
-  - {label: cells-lazy, args: [--search, cells, --evaluation, lazy]}
+  - {label: regions-eager, args: [--search, regions, --evaluation, eager, --replan-other-search, "off"]}
+  - {label: cells-eager, args: [--search, cells, --evaluation, eager, --replan-other-search, "off"]}
+  - {label: cells-lazy, args: [--search, cells, --evaluation, lazy, --replan-other-search, "off"]}
 seeds: [1]
