@@ -400,7 +400,10 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   out.evaluations = wp.evaluations + straight.evaluations;
 
   // Re-certification: a segment that fails goes back to its unsmoothed form (its ends back to the input
-  // waypoints, which the input's certified segments join), until every segment passes.
+  // waypoints, which the input's certified segments join), until every segment passes. By the certificate
+  // itself (PathCertifier::segment), which the smoothed trajectory must pass afterwards, not the quicker
+  // segment_free, which may miss a collision thinner than its grid: MotionBenchMaker easy 0004 with lazy
+  // cells and seed 8 had two grippers' fingers meet between its points, and the whole smoothing was rejected.
   Path w(m);
   for (int k = 0; k < m; ++k) w[k] = wp.waypoint(best.data(), k);
   std::vector<char> reverted(m, 0), segment_ok(m - 1, 0);
@@ -411,7 +414,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       if (segment_ok[k]) continue;
       const Eigen::VectorXd& a = reverted[k] ? wp.P[k] : w[k];
       const Eigen::VectorXd& b = reverted[k + 1] ? wp.P[k + 1] : w[k + 1];
-      if ((reverted[k] && reverted[k + 1]) || certifier.segment_free(a, b)) {
+      if ((reverted[k] && reverted[k + 1]) || certifier.segment(a, b).free) {
         segment_ok[k] = 1;
         continue;
       }
@@ -431,12 +434,12 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
 
   // The straight start's waypoints, taken only when the optimizer ended where every constraint holds, at a
   // lower objective than the first start's path (both on as many waypoints), and every segment certifies
-  // (there is no unsmoothed form to go back to).
+  // (by the certificate, as above; there is no unsmoothed form to go back to).
   if (straight_result != "failure") {
     const Path v = straight_path(straight_best);
     bool ok = largest_shortfall(straight, straight_best) <= kConstraintTolerance;
     ok = ok && objective_of(straight, v) < objective_of(wp, result);
-    for (int k = 0; ok && k + 1 < m; ++k) ok = certifier.segment_free(v[k], v[k + 1]);
+    for (int k = 0; ok && k + 1 < m; ++k) ok = certifier.segment(v[k], v[k + 1]).free;
     if (ok) {
       out.straight_start = true;
       out.nlopt_result = straight_result;

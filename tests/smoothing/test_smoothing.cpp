@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "collision/collision_fixtures.h"
 #include "collision/motion_bound.h"
 #include "planner/planner.h"
 #include "scene/problem.h"
@@ -218,6 +219,28 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
   EXPECT_GE(problems, 8);
 }
 
+
+TEST(Smoothing, AnOptimizedSegmentThatOnlyTheFullCertificateRefutesGoesBackAndTheRestIsKept) {
+  // MotionBenchMaker bookshelf easy 0004, lazy cells, seed 8: two optimized segments bring the grippers'
+  // fingers together between the points that the quick segment check looks at. Re-certified by that check,
+  // the smoothed path passed, failed the certificate afterwards, and the 20.1 rad planner path was returned;
+  // re-certified by the certificate itself, those segments go back and the rest of the smoothing stands.
+  const Problem p = test::baxter_problem(test::kMbmEasy, 4);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  PlannerSettings ps;
+  ps.search.search = GroupSearchSettings::Search::cells;
+  ps.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  ps.seed = 8;
+  PlanResult r = plan(p, ps, world);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  SmoothingSettings s;
+  s.seed = 8;
+  smooth_plan(world, ps.certify_step, s, r);
+  EXPECT_EQ(r.smoothing, "nlopt");  // not "nlopt (rejected: ...)"
+  EXPECT_TRUE(r.certified);
+  EXPECT_GT(r.smoothing_reverted, 0);
+  EXPECT_LT(r.metrics.length_rad, 0.5 * r.raw_metrics.length_rad);
+}
 
 TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
   // These plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
