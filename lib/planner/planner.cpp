@@ -107,18 +107,20 @@ class Planner {
   /// (the straight motion's certificate) still counts in its times.
   void plan_by_groups(PlanResult& r, Clock::time_point t0) {
     assumed_failures_.clear();
-    // Certification failures (after local repair, when on) re-plan: with 2 cells more clearance, with the
-    // other search (the cell search with lazy evaluation for the region search, the region search for the cell
-    // search) at the settings' clearance and with more, then on grids 1.5 and 2.25 times as fine with each
-    // search in turn (kPlanOrder), while the time limit allows. Finer grids leave less between the cell centres
+    // Certification failures (after local repair, when on) re-plan, while the time limit allows: with 2 cells
+    // more clearance, then on grids 1.5 and 2.25 times as fine (finer grids leave less between the cell centres
     // that the groups test: a grasp's goal a few millimetres from the object defeats the repair's windows more
-    // often than the finer grids. The two searches lead the groups along different paths, and where one leaves
-    // a later group no way the other often does; the other search comes before the finer grids, which cost the
-    // region search most (generated human_aperture medium 0001 and 0002, the region search, seeds 1-10, 10 s:
-    // 12 of 20 solved, against 6 with the other search after all four grids of the first; MotionBenchMaker easy
-    // 0001, lazy cells, seeds 3, 4, 5, 8 and 9: solved by the region search's first plan). A temporal parameter
-    // searches cells either way: it has no other search, and plans four times at most, as without
-    // replan_other_search.
+    // often than the finer grids), and with the other search (the cell search with lazy evaluation for the
+    // region search, the region search for the cell search): the two lead the groups along different paths,
+    // and where one leaves a later group no way the other often does. In the order of their cost
+    // (kPlanOrder): the region search's finer grids cost it most, so its re-plans try the lazy cell search as
+    // set and with clearance before them (generated human_aperture medium 0001 and 0002, seeds 1-10, 10 s:
+    // 12 of 20 solved, against 6 with the cell search after all four region plans); the cell search's plans
+    // cost less than the region search's, so they all come first (the same family's 0003 with lazy cells is
+    // solved by its third or fourth plan in 7-10 s, and the region search's plans before them ran it out of
+    // time; MotionBenchMaker easy 0001, lazy cells, seeds 3, 4, 5, 8 and 9: solved by the region search's first
+    // plan, the fifth in all). A temporal parameter searches cells either way: it has no other search, and
+    // plans four times at most, as without replan_other_search.
     const bool one_search = settings_.search.temporal || !settings_.replan_other_search;
     const int attempts = one_search ? kPlansPerSearch : 2 * kPlansPerSearch;
     for (int attempt = 0; attempt < attempts; ++attempt) {
@@ -131,7 +133,8 @@ class Planner {
       const std::string earlier = r.failure_reason;
       r = std::move(next);
       assumed_failures_.clear();
-      const auto [other, variant] = one_search ? PlanVariant{false, attempt} : kPlanOrder[attempt];
+      const bool regions_first = settings_.search.search == GroupSearchSettings::Search::regions;
+      const auto [other, variant] = one_search ? PlanVariant{false, attempt} : kPlanOrder[regions_first][attempt];
       GroupSearchSettings search = !other ? settings_.search : other_search(settings_.search);
       if (variant > 0) search.clearance_cells += 2;
       resolution_ = settings_.resolution;
@@ -950,8 +953,11 @@ class Planner {
     bool other;
     int variant;
   };
-  static constexpr PlanVariant kPlanOrder[2 * kPlansPerSearch] = {{false, 0}, {false, 1}, {true, 0}, {true, 1},
-                                                                  {false, 2}, {true, 2}, {false, 3}, {true, 3}};
+  /// The plans in turn (plan_by_groups): [0] where the settings' search is the cell search, [1] the region
+  /// search.
+  static constexpr PlanVariant kPlanOrder[2][2 * kPlansPerSearch] = {
+      {{false, 0}, {false, 1}, {false, 2}, {false, 3}, {true, 0}, {true, 1}, {true, 2}, {true, 3}},
+      {{false, 0}, {false, 1}, {true, 0}, {true, 1}, {false, 2}, {true, 2}, {false, 3}, {true, 3}}};
   /// The search that re-plans try besides the settings': regions for cells, and cells (lazy: the same path
   /// as eager, classifying less) for regions.
   static GroupSearchSettings other_search(GroupSearchSettings s) {

@@ -176,12 +176,12 @@ TEST(Planner, TheTwoAperturesNeedTheLocalRepairAndItIsDeterministic) {
   EXPECT_FALSE(without.failure_reason.empty());
 }
 
-TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedWithTheOtherSearchOrFinerGrids) {
+TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   // MotionBenchMaker bookshelf easy 0052: the left gripper's goal is millimetres from a can. The groups' path
   // fails its certificate at nine places along the approach. With the default repair budget each is repaired
-  // locally; with a budget of 8 the planner re-plans, and more clearance with local repair does not fix the
-  // new path, but the region search's path does; without the region search (a temporal parameter searches
-  // cells alone), the finer grids do.
+  // locally; with a budget of 8 the planner re-plans, and neither more clearance nor local repair fixes the
+  // new path, but the finer grids do (before the region search: the cell search's plans come first); with a
+  // temporal parameter, which searches cells alone, too.
   FigureSource fs;
   fs.urdf_path = test::kBaxterMbmUrdf;
   fs.srdf_path = test::kBaxterSrdf;
@@ -210,9 +210,8 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedWithTheOtherSearchO
   EXPECT_TRUE(r.certified);
   EXPECT_EQ(r.trajectory.front(), p.start);
   EXPECT_EQ(r.trajectory.back(), p.goal);
-  EXPECT_TRUE(replanned_at("re-planning with clearance 4, 32 cells per axis"));
-  EXPECT_TRUE(replanned_at("re-planning with the region search, clearance 2, 32 cells per axis"));
-  EXPECT_FALSE(replanned_at("48 cells per axis"));
+  EXPECT_TRUE(replanned_at("re-planning with clearance 4, 48 cells per axis"));
+  EXPECT_FALSE(replanned_at("region search"));
 
   lines.clear();
   s.search.temporal = true;
@@ -224,10 +223,10 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedWithTheOtherSearchO
 }
 
 TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAgain) {
-  // MotionBenchMaker bookshelf easy 0001 with lazy cells and seed 3: in the cell search's plans (as set, and
-  // with more clearance) the left wrist's group finds no way, takes its straight motion, and the local repair
-  // cannot fix it; the region search leads the arm elsewhere, and its first plan certifies. (Seed 1's repair
-  // succeeds in the cell search's first plan.)
+  // MotionBenchMaker bookshelf easy 0001 with lazy cells and seed 3: in all four plans of the cell search (as
+  // set, with more clearance, on finer grids) the left wrist's group finds no way, takes its straight motion,
+  // and the local repair cannot fix it; the region search leads the arm elsewhere, and its first plan
+  // certifies. (Seed 1's repair succeeds in the cell search's first plan.)
   FigureSource fs;
   fs.urdf_path = test::kBaxterMbmUrdf;
   fs.srdf_path = test::kBaxterSrdf;
@@ -248,11 +247,11 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   EXPECT_TRUE(r.certified);
   EXPECT_EQ(r.trajectory.front(), p.start);
   EXPECT_EQ(r.trajectory.back(), p.goal);
-  EXPECT_EQ(count("re-planning"), 2);
-  EXPECT_EQ(count("re-planning with clearance 4, 32 cells per axis"), 1);
+  EXPECT_EQ(count("re-planning"), 4);
+  EXPECT_EQ(count("re-planning with clearance 4, 72 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the region search, clearance 2, 32 cells per axis"), 1);
   EXPECT_EQ(count("re-planning with the cell search"), 0);
-  EXPECT_EQ(r.plans, 3);
+  EXPECT_EQ(r.plans, 5);
   EXPECT_EQ(r.last_plan_search.search, GroupSearchSettings::Search::regions);
   EXPECT_EQ(r.last_plan_search.evaluation, GroupSearchSettings::Evaluation::eager);
   EXPECT_EQ(r.last_plan_search.clearance_cells, 2);
@@ -262,16 +261,36 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   const PlanResult again = plan(p, s);
   ASSERT_EQ(again.status, "solved");
   EXPECT_EQ(again.trajectory, r.trajectory);
-  // Without the other search every plan is the cell search's: clearance, then finer grids, four at most.
+  // Without the other search the four plans of the cell search are all there is.
   lines.clear();
   s.replan_other_search = false;
   const PlanResult alone = plan(p, s);
+  EXPECT_NE(alone.status, "solved");
   EXPECT_EQ(count("region search"), 0);
-  EXPECT_LE(alone.plans, 4);
+  EXPECT_EQ(alone.plans, 4);
   EXPECT_EQ(alone.last_plan_search.search, GroupSearchSettings::Search::cells);
-  if (alone.plans > 2) {
-    EXPECT_EQ(count("re-planning with clearance 4, 48 cells per axis"), 1);
-  }
+  EXPECT_EQ(alone.last_plan_resolution, 72);
+}
+
+TEST(Planner, TheRegionSearchReplansWithTheLazyCellSearchBeforeItsFinerGrids) {
+  // Generated human_aperture medium 0001 with the region search and seed 3: the first plan's trajectory fails
+  // its certificate (a hand against the wall) and so does the one with more clearance; the lazy cell search's
+  // first plan certifies, long before the region search's 48-cell grids would have been classified.
+  const Problem p = load_problem(test::kData + "/generated/human_aperture-medium/0001.yaml");
+  PlannerSettings s;
+  s.seed = 3;
+  s.time_limit_s = 60;
+  std::vector<std::string> lines;
+  s.progress = [&](const std::string& line) { lines.push_back(line); };
+  const PlanResult r = plan(p, s);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  EXPECT_TRUE(r.certified);
+  EXPECT_GE(r.plans, 3);
+  EXPECT_LE(r.plans, 4);
+  EXPECT_EQ(r.last_plan_search.search, GroupSearchSettings::Search::cells);
+  EXPECT_EQ(r.last_plan_search.evaluation, GroupSearchSettings::Evaluation::lazy);
+  EXPECT_EQ(r.last_plan_resolution, 32);
+  for (const auto& line : lines) EXPECT_EQ(line.find("48 cells per axis"), std::string::npos) << line;
 }
 
 TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {
