@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
+#include "collision/collision_fixtures.h"
 #include "io/result_record.h"
 #include "model/urdf_loader.h"
 #include "planner/planner.h"
@@ -53,6 +55,26 @@ Problem free_problem(const std::string& urdf, uint64_t seed, BaseSpec base = {})
   p.goal = p.start;
   for (int d = 0; d < p.figure->dof_count(); ++d) p.goal[d] = rng.uniform(0.5 * p.figure->lower(d), 0.5 * p.figure->upper(d));
   return p;
+}
+
+/// The planner's progress lines, kept, and how many hold a text.
+struct ProgressLines {
+  std::vector<std::string> lines;
+  std::function<void(const std::string&)> sink() {
+    return [this](const std::string& line) { lines.push_back(line); };
+  }
+  long count(const std::string& what) const {
+    return std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
+  }
+};
+
+/// Lazy cell search settings, with progress lines into `log`.
+PlannerSettings lazy_cells(ProgressLines& log) {
+  PlannerSettings s;
+  s.search.search = GroupSearchSettings::Search::cells;
+  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.progress = log.sink();
+  return s;
 }
 
 TEST(Playback, RecoversEveryJointFromTheFinalParameterOnRandomTrees) {
@@ -182,20 +204,11 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   // locally; with a budget of 8 the planner re-plans, and neither more clearance nor local repair fixes the
   // new path, but the finer grids do (before the region search: the cell search's plans come first); with a
   // temporal parameter, which searches cells alone, too.
-  FigureSource fs;
-  fs.urdf_path = test::kBaxterMbmUrdf;
-  fs.srdf_path = test::kBaxterSrdf;
-  const std::string dir = std::string(ANTHROPLAN_MBM_DIR) + "/problems/bookshelf_tall_both_arms_easy_baxter/";
-  const Problem p = assemble_problem(fs, dir + "scene0052.yaml", dir + "request0052.yaml");
-  PlannerSettings s;
-  s.search.search = GroupSearchSettings::Search::cells;
-  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  const Problem p = test::baxter_problem(test::kMbmEasy, 52);
+  ProgressLines log;
+  PlannerSettings s = lazy_cells(log);
   s.time_limit_s = 30;
-  std::vector<std::string> lines;
-  s.progress = [&](const std::string& line) { lines.push_back(line); };
-  auto replanned_at = [&](const std::string& what) {
-    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
-  };
+  auto replanned_at = [&](const std::string& what) { return log.count(what) > 0; };
   const PlanResult repaired = plan(p, s);
   ASSERT_EQ(repaired.status, "solved") << repaired.failure_reason;
   EXPECT_TRUE(repaired.certified);
@@ -203,7 +216,7 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   EXPECT_LE(repaired.repairs, s.repair_budget);
   EXPECT_FALSE(replanned_at("re-planning"));
 
-  lines.clear();
+  log.lines.clear();
   s.repair_budget = 8;
   const PlanResult r = plan(p, s);
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
@@ -213,7 +226,7 @@ TEST(Planner, AGraspThatSkimsACanIsRepairedLocallyOrReplannedOnFinerGrids) {
   EXPECT_TRUE(replanned_at("re-planning with clearance 4, 48 cells per axis"));
   EXPECT_FALSE(replanned_at("region search"));
 
-  lines.clear();
+  log.lines.clear();
   s.search.temporal = true;
   const PlanResult temporal = plan(p, s);
   ASSERT_EQ(temporal.status, "solved") << temporal.failure_reason;
@@ -227,21 +240,12 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   // set, with more clearance, on finer grids) the left wrist's group finds no way, takes its straight motion,
   // and the local repair cannot fix it; the region search leads the arm elsewhere, and its first plan
   // certifies. (Seed 1's repair succeeds in the cell search's first plan.)
-  FigureSource fs;
-  fs.urdf_path = test::kBaxterMbmUrdf;
-  fs.srdf_path = test::kBaxterSrdf;
-  const std::string dir = std::string(ANTHROPLAN_MBM_DIR) + "/problems/bookshelf_tall_both_arms_easy_baxter/";
-  const Problem p = assemble_problem(fs, dir + "scene0001.yaml", dir + "request0001.yaml");
-  PlannerSettings s;
-  s.search.search = GroupSearchSettings::Search::cells;
-  s.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  ProgressLines log;
+  PlannerSettings s = lazy_cells(log);
   s.seed = 3;
   s.time_limit_s = 60;
-  std::vector<std::string> lines;
-  s.progress = [&](const std::string& line) { lines.push_back(line); };
-  auto count = [&](const std::string& what) {
-    return std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(what) != std::string::npos; });
-  };
+  auto count = [&](const std::string& what) { return log.count(what); };
   const PlanResult r = plan(p, s);
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   EXPECT_TRUE(r.certified);
@@ -257,12 +261,12 @@ TEST(Planner, WhereEveryPlanOfOneSearchFailsItsCertificateTheOtherSearchPlansAga
   EXPECT_EQ(r.last_plan_search.clearance_cells, 2);
   EXPECT_EQ(r.last_plan_resolution, 32);
   // Deterministic: planned again, the same trajectory.
-  lines.clear();
+  log.lines.clear();
   const PlanResult again = plan(p, s);
   ASSERT_EQ(again.status, "solved");
   EXPECT_EQ(again.trajectory, r.trajectory);
   // Without the other search the four plans of the cell search are all there is.
-  lines.clear();
+  log.lines.clear();
   s.replan_other_search = false;
   const PlanResult alone = plan(p, s);
   EXPECT_NE(alone.status, "solved");
@@ -277,11 +281,11 @@ TEST(Planner, TheRegionSearchReplansWithTheLazyCellSearchBeforeItsFinerGrids) {
   // its certificate (a hand against the wall) and so does the one with more clearance; the lazy cell search's
   // first plan certifies, long before the region search's 48-cell grids would have been classified.
   const Problem p = load_problem(test::kData + "/generated/human_aperture-medium/0001.yaml");
+  ProgressLines log;
   PlannerSettings s;
   s.seed = 3;
   s.time_limit_s = 60;
-  std::vector<std::string> lines;
-  s.progress = [&](const std::string& line) { lines.push_back(line); };
+  s.progress = log.sink();
   const PlanResult r = plan(p, s);
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   EXPECT_TRUE(r.certified);
@@ -290,7 +294,7 @@ TEST(Planner, TheRegionSearchReplansWithTheLazyCellSearchBeforeItsFinerGrids) {
   EXPECT_EQ(r.last_plan_search.search, GroupSearchSettings::Search::cells);
   EXPECT_EQ(r.last_plan_search.evaluation, GroupSearchSettings::Evaluation::lazy);
   EXPECT_EQ(r.last_plan_resolution, 32);
-  for (const auto& line : lines) EXPECT_EQ(line.find("48 cells per axis"), std::string::npos) << line;
+  EXPECT_EQ(log.count("48 cells per axis"), 0);
 }
 
 TEST(Planner, TheBombRobotDrivesPastTheBallInsteadOfTurningAboutToKeepTwoCells) {
