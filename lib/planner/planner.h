@@ -57,8 +57,9 @@ struct PlannerSettings {
   /// trajectory; without it such a problem is unsolved.
   bool repair = true;
   /// Local repairs of one trajectory's certificate failures, at most, before the planner re-plans (with more
-  /// clearance, then finer grids). A grasp's approach that skims an object fails its certificate at many
-  /// places along the stretch, each repaired in a small window: MotionBenchMaker bookshelf easy 1-100 with
+  /// clearance, finer grids and the other search: planner.cpp, plan_by_groups). A grasp's approach that
+  /// skims an object fails its certificate at many places along the stretch, each repaired in a small
+  /// window: MotionBenchMaker bookshelf easy 1-100 with
   /// the region search needed up to 18 (at 8, ten of them re-planned, on grids of up to 72^3 cells).
   int repair_budget = 32;
   /// Beyond the paper: re-plans after certification failures also try the other search (the cell search
