@@ -1,5 +1,8 @@
 # The full profile (make experiments PROFILE=full): every shipped problem, the first 100 MotionBenchMaker
-# Baxter problems of each set and the eight generated families (data/generated/), anthroplan against every OMPL planner, ten seeds, 30 s per run. Hours.
+# Baxter problems of each set and the eight generated families (data/generated/), anthroplan (the region
+# search, and the lazy cell search as cgroups-lazy) against every OMPL planner, ten seeds, 30 s per run:
+# 22,410 runs. About two days on 2 cores (most OMPL runs on MotionBenchMaker use their whole 30 s: the mbm
+# profile's 10 s runs solved 39 of 560); a cluster through the Slurm profile (workflow/README.md) is the way.
 format: anthroplan-sweep/1
 name: full
 time_limit_s: 30
@@ -24,7 +27,16 @@ problems:
   - {generated: data/generated/human_clutter-medium}
   - {generated: data/generated/human_low_beam-medium}
   - {generated: data/generated/human_shelves-medium}
-planners: [cgroups, "ompl:RRTConnect", "ompl:PRM", "ompl:LazyPRM", "ompl:KPIECE1", "ompl:BiTRRT", "ompl:RRTstar", "ompl:QRRT"]
+planners:
+  - cgroups
+  - {name: cgroups-lazy, planner: cgroups, args: [--search, cells, --evaluation, lazy]}
+  - ompl:RRTConnect
+  - ompl:PRM
+  - ompl:LazyPRM
+  - ompl:KPIECE1
+  - ompl:BiTRRT
+  - ompl:RRTstar
+  - ompl:QRRT
 settings:
   - {label: default, args: []}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]

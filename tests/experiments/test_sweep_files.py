@@ -56,6 +56,10 @@ def main():
             planners = {p if isinstance(p, str) else p["planner"] for p in sweep["planners"]}
             check(known <= planners, f"{name}: lacks {sorted(known - planners)}")
             check("cgroups" in planners, f"{name}: lacks anthroplan")
+            # Both of anthroplan's searches: the default (regions) and the lazy cell search.
+            lazy = [p for p in sweep["planners"] if isinstance(p, dict) and p["planner"] == "cgroups"
+                    and "lazy" in p.get("args", []) and "cells" in p.get("args", [])]
+            check(bool(lazy), f"{name}: lacks anthroplan's lazy cell search")
             check(len(set(sweep["seeds"])) >= 10, f"{name}: {len(set(sweep['seeds']))} seeds, expected at least 10")
     for f in failures:
         print("FAIL:", f)
