@@ -126,6 +126,7 @@ int render_command(const std::vector<std::string>& args) {
       return true;
     }, has_motion);
     if (out.empty()) throw std::invalid_argument("-o FILM.png is required");
+    refuse_input_as_output(out, loaded.problem, {loaded.plan.path});
     if (settings.at != -1.0 && (settings.at < 0.0 || settings.at > 1.0))
       throw std::invalid_argument("--at expects a number in [0, 1]");
     const Image image = render_motion(loaded.problem, loaded.trajectory, settings);
@@ -143,6 +144,7 @@ int export_command(const std::vector<std::string>& args) {
       return true;
     }, has_motion);
     if (out.empty()) throw std::invalid_argument("--gltf OUT.glb is required");
+    refuse_input_as_output(out, loaded.problem, {loaded.plan.path});
     const GltfSummary s = export_gltf(loaded.problem, loaded.trajectory, out);
     std::cout << out << ": " << s.link_nodes << " link nodes, " << s.obstacle_nodes << " obstacle nodes, "
               << s.keyframes << " keyframes over " << s.duration_s << " s\n";
@@ -159,7 +161,8 @@ int verify_command(const std::vector<std::string>& args) {
         if (!(settings.step > 0)) throw std::invalid_argument("--step expects a positive number");
       } else if (a[i] == "--threads") {
         const int threads = option_int("--threads", value(a, i));
-        if (threads < 0) throw std::invalid_argument("--threads expects a count >= 0");
+        if (threads < 0 || threads > kMaxThreads)
+          throw std::invalid_argument("--threads expects a count in 0.." + std::to_string(kMaxThreads));
         settings.threads = static_cast<size_t>(threads);
       } else {
         return false;

@@ -106,7 +106,8 @@ int plan_command(const std::vector<std::string>& args) {
         if (settings.resolution < 2 || settings.resolution > 512) throw std::invalid_argument("--resolution must be in 2..512");
       } else if (a == "--clearance") {
         settings.search.clearance_cells = option_int(a, value());
-        if (settings.search.clearance_cells < 0) throw std::invalid_argument("--clearance must be >= 0");
+        if (settings.search.clearance_cells < 0 || settings.search.clearance_cells > kMaxClearanceCells)
+          throw std::invalid_argument("--clearance must be in 0.." + std::to_string(kMaxClearanceCells) + " (cells)");
       } else if (a == "--clearance-detour") {
         settings.search.clearance_detour = option_double(a, value());
         if (!(settings.search.clearance_detour == 0 || settings.search.clearance_detour >= 1))
@@ -125,13 +126,19 @@ int plan_command(const std::vector<std::string>& args) {
         settings.search.evaluation = v == "eager" ? GroupSearchSettings::Evaluation::eager : GroupSearchSettings::Evaluation::lazy;
       } else if (a == "--branch-order") {
         settings.grouping.branch_order.clear();
-        std::istringstream in(value());
+        const std::string list = value();
+        std::istringstream in(list);
         std::string b;
         while (std::getline(in, b, ',')) {
           if (b != "right_arm" && b != "left_arm" && b != "head" && b != "right_leg" && b != "left_leg")
             throw std::invalid_argument("--branch-order: unknown branch '" + b + "' (right_arm, left_arm, head, right_leg, left_leg)");
+          const auto& order = settings.grouping.branch_order;
+          if (std::find(order.begin(), order.end(), b) != order.end())
+            throw std::invalid_argument("--branch-order: branch '" + b + "' named twice");
           settings.grouping.branch_order.push_back(b);
         }
+        if (settings.grouping.branch_order.empty() || list.back() == ',')
+          throw std::invalid_argument("--branch-order expects branches separated by commas, e.g. left_arm,right_arm");
       } else if (a == "--first-group-linkage") {
         settings.first_group_linkage = parse_first_group_linkage(value());
       } else if (a == "--lookahead") settings.lookahead = on_off(a, value());
@@ -154,10 +161,14 @@ int plan_command(const std::vector<std::string>& args) {
       }
       else if (a == "--certify-step") {
         settings.certify_step = option_double(a, value());
-        if (!(settings.certify_step > 0)) throw std::invalid_argument("--certify-step must be positive");
+        // Below 1e-4 rad the certificate's pieces (down to 1/64 of the step) outnumber what any time limit
+        // allows on a whole-body path; above 1 rad a discrete check at the step proves nothing.
+        if (!(settings.certify_step >= 1e-4 && settings.certify_step <= 1))
+          throw std::invalid_argument("--certify-step must be in [0.0001, 1] (rad)");
       } else if (a == "--threads") {
         settings.search.threads = option_int(a, value());
-        if (settings.search.threads < 0) throw std::invalid_argument("--threads must be >= 0 (0: all cores)");
+        if (settings.search.threads < 0 || settings.search.threads > kMaxThreads)
+          throw std::invalid_argument("--threads must be in 0.." + std::to_string(kMaxThreads) + " (0: all cores)");
       } else if (a == "--time-limit") {
         settings.time_limit_s = option_double(a, value());
         if (!(settings.time_limit_s > 0)) throw std::invalid_argument("--time-limit must be a positive number of seconds");
@@ -187,13 +198,20 @@ int plan_command(const std::vector<std::string>& args) {
         if (!(smoothing.safety_distance_m >= 0)) throw std::invalid_argument("--safety-distance must be >= 0");
       } else if (a == "--dump-cspace") dump_dir = value();
       else if (a == "--quiet") quiet = true;
+      else if (!a.empty() && a[0] != '-') throw std::invalid_argument("unexpected argument '" + a + "' (the problem is " + po.problem + ")");
       else throw std::invalid_argument("unknown option '" + a + "'");
     }
     po.validate();
+    if (settings.search.evaluation == GroupSearchSettings::Evaluation::lazy &&
+        settings.search.search == GroupSearchSettings::Search::regions && !settings.search.temporal)
+      throw std::invalid_argument("--evaluation lazy goes with --search cells (the region search decomposes the whole grid)");
     if (output.empty()) throw std::invalid_argument("-o RESULT.json is required");
     if (std::filesystem::is_directory(output))
       throw std::invalid_argument("-o " + output + ": is a directory (expected the result file's path)");
+    if (std::filesystem::exists(output) && !std::filesystem::is_regular_file(output))
+      throw std::invalid_argument("-o " + output + ": exists and is not a regular file (expected the result file's path)");
     const Problem problem = po.load();
+    refuse_input_as_output(output, problem);
     for (const auto& w : problem.warnings) std::cerr << "warning: " << w << "\n";
     if (!quiet && isatty(STDERR_FILENO)) settings.progress = [](const std::string& line) { std::cerr << "  " << line << "\n"; };
     if (!dump_dir.empty()) {

@@ -1,6 +1,8 @@
 #include "cli/problem_options.h"
 
 #include <cmath>
+#include <filesystem>
+#include <set>
 #include <iostream>
 #include <stdexcept>
 
@@ -62,6 +64,18 @@ double option_double(const std::string& opt, const std::string& v) {
   return x;
 }
 
+void refuse_input_as_output(const std::string& output, const Problem& problem, const std::vector<std::string>& also) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> inputs = {problem.source, problem.figure_source.urdf_path, problem.figure_source.srdf_path,
+                                     problem.scene_path, problem.request_path, problem.groups_path};
+  inputs.insert(inputs.end(), also.begin(), also.end());
+  std::error_code error;
+  if (!fs::exists(output, error)) return;
+  for (const std::string& input : inputs)
+    if (!input.empty() && fs::equivalent(output, input, error))
+      throw std::invalid_argument("the output " + output + " is an input (" + input + "): choose another path");
+}
+
 int run_command(const char* name, const char* help, const std::vector<std::string>& args,
                 const std::function<int()>& body) {
   for (const auto& a : args)
@@ -70,6 +84,13 @@ int run_command(const char* name, const char* help, const std::vector<std::strin
       return 0;
     }
   try {
+    std::set<std::string> seen;
+    for (const auto& a : args) {
+      if (a.rfind("--", 0) != 0 && a != "-o") continue;
+      const std::string option = a == "-o" ? "--output" : a;
+      if (option != "--package-path" && !seen.insert(option).second)
+        throw std::invalid_argument("option " + a + " given twice");
+    }
     return body();
   } catch (const InputError& e) {
     std::cerr << "anthroplan " << name << ": " << e.what() << "\n";

@@ -7,6 +7,8 @@
 #include <exception>
 #include <thread>
 
+#include "core/parallel.h"
+
 namespace anthroplan {
 
 CspaceGrid::CspaceGrid(std::vector<GridAxis> axes) : axes_(std::move(axes)) {
@@ -111,10 +113,8 @@ int64_t CspaceGrid::classify_all(const CellTest& test, int threads, const BlockT
       failure[k] = std::current_exception();
     }
   };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work, k);
-  work(0);
-  for (auto& t : pool) t.join();
+  // One index per thread (core/parallel.h: where no more threads can be started, their shares run here).
+  parallel_for(static_cast<size_t>(threads), [&](size_t k) { work(static_cast<int>(k)); }, static_cast<size_t>(threads));
   for (const auto& f : failure)
     if (f) std::rethrow_exception(f);
   int64_t n = 0;

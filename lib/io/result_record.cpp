@@ -190,11 +190,21 @@ std::string result_record_json(const Problem& problem, const std::string& proble
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  if (target.has_parent_path() && !std::filesystem::exists(target.parent_path()))
-    std::filesystem::create_directories(target.parent_path());
-  if (std::filesystem::is_directory(target)) throw std::runtime_error("cannot write " + path + ": it is a directory");
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  namespace fs = std::filesystem;
+  fs::path target(path);
+  // A symbolic link is written through (its target replaced, the link kept); a dangling one is refused.
+  if (fs::is_symlink(fs::symlink_status(target))) {
+    std::error_code error;
+    target = fs::canonical(target, error);
+    if (error) throw std::runtime_error("cannot write " + path + ": a symbolic link to nothing (" + error.message() + ")");
+  }
+  if (target.has_parent_path() && !fs::exists(target.parent_path())) fs::create_directories(target.parent_path());
+  const fs::file_status status = fs::status(target);
+  if (fs::is_directory(status)) throw std::runtime_error("cannot write " + path + ": it is a directory");
+  // A device, a FIFO or a socket would be replaced by the renamed file: refused.
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw std::runtime_error("cannot write " + path + ": it exists and is not a regular file");
+  const std::string tmp = target.string() + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary);
     if (!out) throw std::runtime_error("cannot write " + path);

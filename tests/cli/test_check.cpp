@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -105,7 +106,10 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   for (const char* option : {"--resolution x", "--smooth spline", "--safety-distance -1", "--smoothing-algorithm newton",
                              "--repair maybe", "--repair-budget -1", "--repair-budget 2.5", "--block-classification 1",
                              "--lookahead yes", "--first-group-linkage torso", "--time-limit 0", "--time-limit -1",
-                             "--backtracks -1", "--threads -2"})
+                             "--backtracks -1", "--threads -2", "--threads 100000", "--clearance 17",
+                             "--clearance 46341", "--certify-step 1e-9", "--certify-step 2", "--branch-order ''",
+                             "--branch-order right_arm,right_arm", "--branch-order right_arm,", "--evaluation lazy",
+                             "--seed 1 --seed 2", "-o other.json", "second_problem.yaml"})
     EXPECT_EQ(run_anthroplan("plan " + test::kData + "/problems/bomb_robot_simple.yaml -o " + bad + " " + option,
                              test::kData).exit_code, 2) << option;
   EXPECT_EQ(run_anthroplan("plan " + test::kTestData + "/broken/problem_unknown_key/problem.yaml -o " + bad,
@@ -119,6 +123,46 @@ TEST(PlanCommand, WritesACertifiedResultRecordAndNothingOnBadInput) {
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir.path()).parent_path()))
     EXPECT_EQ(entry.path().filename().string().find(std::filesystem::path(dir.path()).filename().string() + ".tmp"),
               std::string::npos) << entry.path();
+}
+
+TEST(PlanCommand, NeverWritesOverItsInputsOrIntoWhatIsNotAPlainFile) {
+  test::TempDir dir;
+  namespace fs = std::filesystem;
+  const std::string problem = dir.path() + "/problem.yaml";
+  fs::copy_file(test::kData + "/problems/human_simple.yaml", problem);
+  // human_simple.yaml names its figure and scene relative to data/problems/.
+  std::string text;
+  {
+    std::ifstream in(problem);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  for (const std::string key : {"../figures/", "../scenes/"})
+    for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1))
+      text.replace(at, key.size(), test::kData + "/" + key.substr(3));
+  std::ofstream(problem) << text;
+  // The problem file as the result: refused, the problem left as it was.
+  const CommandRun in_place = run_anthroplan("plan " + problem + " -o " + problem + " --quiet", dir.path());
+  EXPECT_EQ(in_place.exit_code, 2) << in_place.err;
+  EXPECT_NE(in_place.err.find("is an input"), std::string::npos) << in_place.err;
+  std::ifstream again(problem);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(again), std::istreambuf_iterator<char>()), text);
+  // A FIFO: refused before planning, still a FIFO.
+  const std::string fifo = dir.path() + "/fifo";
+  ASSERT_EQ(std::system(("mkfifo '" + fifo + "'").c_str()), 0);
+  const CommandRun to_fifo = run_anthroplan("plan " + problem + " -o " + fifo + " --quiet", dir.path());
+  EXPECT_EQ(to_fifo.exit_code, 2) << to_fifo.err;
+  EXPECT_NE(to_fifo.err.find("not a regular file"), std::string::npos) << to_fifo.err;
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  // A symbolic link: written through, the link kept.
+  const std::string target = dir.path() + "/target.json", link = dir.path() + "/link.json";
+  std::ofstream(target) << "old\n";
+  fs::create_symlink(target, link);
+  const CommandRun through = run_anthroplan("plan " + problem + " -o " + link + " --quiet --smooth none", dir.path());
+  EXPECT_EQ(through.exit_code, 0) << through.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  std::ifstream record(target);
+  EXPECT_NE(std::string(std::istreambuf_iterator<char>(record), std::istreambuf_iterator<char>()).find("\"status\":\"solved\""),
+            std::string::npos);
 }
 
 TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {
