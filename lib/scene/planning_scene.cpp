@@ -237,11 +237,18 @@ MotionRequest load_motion_request(const std::string& path) {
                "motion plan request");
   if (const YAML::Node w = root["workspace_parameters"])
     f.expect_map(w, {"header", "min_corner", "max_corner"}, "workspace_parameters");
-  if (const YAML::Node s = root["start_state"]) r.start = read_robot_state(f, s, "start_state");
+  if (const YAML::Node s = root["start_state"]) {
+    r.start = read_robot_state(f, s, "start_state");
+    r.start_line = yaml::File::line(s);
+  }
   const YAML::Node goals = f.required(root, "goal_constraints", "motion plan request");
   f.expect_sequence(goals, "goal_constraints");
   if (goals.size() == 0) f.fail(goals, "goal_constraints: expected at least one entry");
+  if (goals.size() > 1)
+    f.fail(goals[1], "goal_constraints: " + std::to_string(goals.size()) +
+                         " entries (any one of them, for MoveIt); anthroplan plans to one goal: give one");
   const YAML::Node g = goals[0];
+  r.goal_line = yaml::File::line(g);
   f.expect_map(g, {"name", "joint_constraints", "position_constraints", "orientation_constraints",
                    "visibility_constraints"},
                "goal_constraints[0]");
@@ -250,6 +257,7 @@ MotionRequest load_motion_request(const std::string& path) {
       f.fail(g[other], std::string("goal_constraints[0]: ") + other + " are not supported; give joint_constraints");
   const YAML::Node jcs = f.required(g, "joint_constraints", "goal_constraints[0]");
   f.expect_sequence(jcs, "joint_constraints");
+  if (jcs.size() == 0) f.fail(jcs, "joint_constraints: expected at least one joint constraint (the goal)");
   for (const auto& jc : jcs) {
     f.expect_map(jc, {"joint_name", "position", "tolerance_above", "tolerance_below", "weight"}, "joint constraint");
     const std::string name = f.string(f.required(jc, "joint_name", "joint constraint"), "joint_name");

@@ -31,10 +31,12 @@ struct MotionRequest {
   std::string source;
   std::vector<std::pair<std::string, double>> start;  ///< start_state.joint_state
   std::vector<std::pair<std::string, double>> goal;   ///< goal_constraints[0].joint_constraints
+  int start_line = 0, goal_line = 0;                   ///< where each is in the file (0: not given)
 };
 
 /// Reads a MoveIt/MotionBenchMaker motion-plan request YAML. @throws InputError as above; goal constraints
-/// other than joint constraints are an error (anthroplan plans to joint goals).
+/// other than joint constraints are an error (anthroplan plans to joint goals), and so are more than one
+/// entry of goal_constraints (MoveIt's "any of these": anthroplan plans to one) and none of joint_constraints.
 MotionRequest load_motion_request(const std::string& path);
 
 }  // namespace anthroplan

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
@@ -15,6 +16,13 @@ namespace {
 
 constexpr double kLimitTolerance = 1e-6;
 
+/// A number for a message: 6 significant digits (1e308 as 1e+308, not 309 digits).
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
   f.expect_map(b, {"type", "origin", "limits"}, "base");
   BaseSpec base;
@@ -26,6 +34,8 @@ BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
   if (const YAML::Node o = b["origin"]) {
     f.expect_map(o, {"xyz", "rpy"}, "base origin");
     const Vec3 xyz = o["xyz"] ? f.vec3(o["xyz"], "base origin xyz") : Vec3::Zero();
+    if (!(xyz.cwiseAbs().maxCoeff() <= kMaxLength_m))
+      f.fail(o["xyz"], "base origin xyz: beyond the largest length allowed, 1e4 m");
     const Vec3 rpy = o["rpy"] ? f.vec3(o["rpy"], "base origin rpy") : Vec3::Zero();
     base.origin = pose_from_xyz_rpy(xyz, rpy);
   }
@@ -35,8 +45,10 @@ BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
   const YAML::Node limits = b["limits"];
   if (limits) {
     if (!limits.IsMap()) f.fail(limits, "base limits: expected a map");
+    std::set<std::string> seen;
     for (const auto& kv : limits) {
       const std::string name = kv.first.Scalar();
+      if (!seen.insert(name).second) f.fail(kv.first, "duplicate key '" + name + "' in base limits");
       if (std::find(names.begin(), names.end(), name) == names.end()) {
         std::string list;
         for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -59,10 +71,19 @@ BaseSpec read_base(const yaml::File& f, const YAML::Node& b) {
   return base;
 }
 
-std::vector<std::pair<std::string, double>> read_named(const yaml::File& f, const YAML::Node& n, const std::string& what) {
+/// The key node of `key` in the map `map` (for messages about its value: a null value has no line of its
+/// own), or the map itself.
+YAML::Node key_node(const YAML::Node& map, const std::string& key) {
+  for (const auto& kv : map)
+    if (kv.first.Scalar() == key) return kv.first;
+  return map;
+}
+
+std::vector<std::pair<std::string, double>> read_named(const yaml::File& f, const YAML::Node& n, const std::string& what,
+                                                       const YAML::Node& key) {
   std::vector<std::pair<std::string, double>> out;
-  if (n.IsNull()) return out;
-  if (!n.IsMap()) f.fail(n, what + ": expected a map of joint name to value");
+  // Null (the key with nothing after it, or a file cut off there) is not an empty map: {} says "none".
+  if (!n.IsMap()) f.fail(n.IsNull() ? key : n, what + ": expected a map of joint name to value ({} for none)");
   std::set<std::string> seen;
   for (const auto& kv : n)
     if (!seen.insert(kv.first.Scalar()).second) f.fail(kv.first, what + ": joint '" + kv.first.Scalar() + "' given twice");
@@ -72,8 +93,8 @@ std::vector<std::pair<std::string, double>> read_named(const yaml::File& f, cons
 
 /// Start and goal from a request, warnings for joints the figure lacks.
 void apply_request(Problem& p, const MotionRequest& r) {
-  p.start = configuration_from_names(*p.figure, r.start, false, r.source, 0, p.warnings);
-  p.goal = configuration_from_names(*p.figure, r.goal, false, r.source, 0, p.warnings);
+  p.start = configuration_from_names(*p.figure, r.start, false, r.source, r.start_line, p.warnings);
+  p.goal = configuration_from_names(*p.figure, r.goal, false, r.source, r.goal_line, p.warnings);
 }
 
 void load_parts(Problem& p) {
@@ -101,8 +122,8 @@ Eigen::VectorXd configuration_from_names(const Figure& figure, const std::vector
     }
     const double lo = figure.lower(dof), hi = figure.upper(dof);
     if (!std::isfinite(value) || value < lo - kLimitTolerance || value > hi + kLimitTolerance)
-      throw InputError(file, line, "joint '" + name + "' = " + std::to_string(value) + " is outside its limits [" +
-                                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      throw InputError(file, line, "joint '" + name + "' = " + number_text(value) + " is outside its limits [" +
+                                       number_text(lo) + ", " + number_text(hi) + "]");
     q[dof] = std::clamp(value, lo, hi);
   }
   if (!ignored.empty())
@@ -174,15 +195,15 @@ Problem load_problem(const std::string& path, const std::vector<std::string>& pa
   } else {
     const YAML::Node start = root["start"];
     if (start) {
-      p.start = configuration_from_names(*p.figure, read_named(f, start, "start"), true, path, yaml::File::line(start),
-                                         p.warnings);
+      p.start = configuration_from_names(*p.figure, read_named(f, start, "start", key_node(root, "start")), true, path,
+                                         yaml::File::line(start), p.warnings);
     } else {
       // No start: the scene's robot_state (joints the figure lacks are skipped with a warning).
       p.start = configuration_from_names(*p.figure, p.scene.robot_state, false, p.scene_path, 0, p.warnings);
     }
     const YAML::Node goal = root["goal"];
-    p.goal = configuration_from_names(*p.figure, read_named(f, goal, "goal"), true, path, yaml::File::line(goal),
-                                      p.warnings);
+    p.goal = configuration_from_names(*p.figure, read_named(f, goal, "goal", key_node(root, "goal")), true, path,
+                                      yaml::File::line(goal), p.warnings);
   }
   return p;
 }
