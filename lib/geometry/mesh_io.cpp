@@ -109,6 +109,24 @@ TriangleMesh read_ascii_stl(const std::string& path, const std::string& text, co
   std::string line;
   int line_no = 0, in_facet = 0;
   int ids[3];
+  // Where the reader is: outside a solid, in a solid, in a facet before its loop, in the loop, after the
+  // loop before 'endfacet'. Each keyword is taken where the grammar puts it, and the file must end outside
+  // every solid: a file cut short is an error, not the facets before the cut.
+  enum class At { outside, solid, facet, loop, looped } at = At::outside;
+  bool any_solid = false;
+  auto expect = [&](bool ok, const std::string& word, const char* expected) {
+    if (!ok) throw InputError(path, line_no, "unexpected '" + word.substr(0, 40) + "' in ASCII STL (expected " + expected + ")");
+  };
+  auto expected_here = [&]() {
+    switch (at) {
+      case At::outside: return "'solid'";
+      case At::solid: return "'facet' or 'endsolid'";
+      case At::facet: return "'outer loop'";
+      case At::loop: return "'vertex' or 'endloop'";
+      case At::looped: return "'endfacet'";
+    }
+    return "";
+  };
   MeshBuilder b;
   while (std::getline(in, line)) {
     ++line_no;
@@ -116,19 +134,40 @@ TriangleMesh read_ascii_stl(const std::string& path, const std::string& text, co
     std::string word;
     if (!(ls >> word)) continue;
     if (word == "vertex") {
+      expect(at == At::loop, word, expected_here());
       double x, y, z;
       if (!read_xyz(ls, x, y, z)) throw InputError(path, line_no, "expected 'vertex x y z'");
       if (in_facet >= 3) throw InputError(path, line_no, "more than 3 vertices in a facet");
       ids[in_facet++] = b.vertex(checked_point(path, line_no, x, y, z, scale));
     } else if (word == "endloop") {
+      expect(at == At::loop, word, expected_here());
       if (in_facet != 3) throw InputError(path, line_no, "facet with " + std::to_string(in_facet) + " vertices, expected 3");
       b.triangle(ids[0], ids[1], ids[2]);
       in_facet = 0;
-    } else if (word != "solid" && word != "facet" && word != "outer" && word != "endfacet" && word != "endsolid") {
-      throw InputError(path, line_no, "unexpected '" + word.substr(0, 40) + "' in ASCII STL");
+      at = At::looped;
+    } else if (word == "solid") {
+      expect(at == At::outside, word, expected_here());
+      at = At::solid;
+      any_solid = true;
+    } else if (word == "facet") {
+      expect(at == At::solid, word, expected_here());
+      at = At::facet;
+    } else if (word == "outer") {
+      std::string loop;
+      expect(at == At::facet && (ls >> loop) && loop == "loop", word, expected_here());
+      at = At::loop;
+    } else if (word == "endfacet") {
+      expect(at == At::looped, word, expected_here());
+      at = At::solid;
+    } else if (word == "endsolid") {
+      expect(at == At::solid, word, expected_here());
+      at = At::outside;
+    } else {
+      throw InputError(path, line_no, "unexpected '" + word.substr(0, 40) + "' in ASCII STL (expected " + expected_here() + ")");
     }
   }
-  if (in_facet != 0) throw InputError(path, line_no, "ASCII STL ends inside a facet (no 'endloop')");
+  if (at != At::outside || !any_solid)
+    throw InputError(path, line_no, std::string("ASCII STL ends early (expected ") + expected_here() + ")");
   return b.take();
 }
 
