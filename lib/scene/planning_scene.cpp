@@ -188,10 +188,16 @@ PlanningScene load_planning_scene(const std::string& path, const SceneFrames& fr
       f.fail(oc, "world: octomaps are not supported");
   }
   if (const YAML::Node acm = root["allowed_collision_matrix"]) {
+    scene.allowed_line = yaml::File::line(acm);
     f.expect_map(acm, {"entry_names", "entry_values", "default_entry_names", "default_entry_values"},
                  "allowed_collision_matrix");
     if (acm["entry_names"] || acm["entry_values"]) {
-      const auto names = f.strings(f.required(acm, "entry_names", "allowed_collision_matrix"), "entry_names");
+      const YAML::Node names_node = f.required(acm, "entry_names", "allowed_collision_matrix");
+      const auto names = f.strings(names_node, "entry_names");
+      for (size_t i = 0; i < names.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+          if (names[i] == names[j]) f.fail(names_node[i], "allowed_collision_matrix: '" + names[i] + "' named twice");
+      scene.allowed_names.insert(scene.allowed_names.end(), names.begin(), names.end());
       const YAML::Node values = f.required(acm, "entry_values", "allowed_collision_matrix");
       f.expect_sequence(values, "allowed_collision_matrix entry_values");
       if (values.size() != names.size())
@@ -203,12 +209,21 @@ PlanningScene load_planning_scene(const std::string& path, const SceneFrames& fr
         if (row.size() != names.size())
           f.fail(row, "allowed_collision_matrix row " + std::to_string(i) + ": expected " +
                           std::to_string(names.size()) + " values, got " + std::to_string(row.size()));
-        for (size_t j = 0; j < names.size(); ++j)
-          if (f.boolean(row[j], "allowed_collision_matrix value") && i != j) scene.allowed.allow(names[i], names[j]);
       }
+      // MoveIt's matrix is symmetric: an entry that says one thing for (a, b) and another for (b, a) is a mistake.
+      for (size_t i = 0; i < names.size(); ++i)
+        for (size_t j = 0; j < names.size(); ++j) {
+          const bool ij = f.boolean(values[i][j], "allowed_collision_matrix value");
+          if (j < i && ij != f.boolean(values[j][i], "allowed_collision_matrix value"))
+            f.fail(values[i], "allowed_collision_matrix: (" + names[i] + ", " + names[j] + ") is " + (ij ? "true" : "false") +
+                                  " but (" + names[j] + ", " + names[i] + ") is " + (ij ? "false" : "true") +
+                                  ": expected a symmetric matrix");
+          if (ij && i != j) scene.allowed.allow(names[i], names[j]);
+        }
     }
     if (acm["default_entry_names"] || acm["default_entry_values"]) {
       const auto names = f.strings(f.required(acm, "default_entry_names", "allowed_collision_matrix"), "default_entry_names");
+      scene.allowed_names.insert(scene.allowed_names.end(), names.begin(), names.end());
       const YAML::Node values = f.required(acm, "default_entry_values", "allowed_collision_matrix");
       f.expect_sequence(values, "default_entry_values");
       if (values.size() != names.size()) f.fail(values, "default_entry_values: expected one value per name");

@@ -14,6 +14,10 @@ struct PlanningScene {
   AllowedCollisions allowed;
   /// robot_state.joint_state, in file order (may be empty).
   std::vector<std::pair<std::string, double>> robot_state;
+  /// The names the allowed collision matrix gives (entries and default entries, in file order), and the
+  /// matrix's line: a problem warns of those that are neither links nor objects.
+  std::vector<std::string> allowed_names;
+  int allowed_line = 0;
 };
 
 /// Where obstacles whose header.frame_id names the figure's root link are placed.

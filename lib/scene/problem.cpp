@@ -103,6 +103,20 @@ void load_parts(Problem& p) {
   frames.root_link = p.figure->links().front().name;
   frames.X_W_root = p.figure_source.base.origin;
   if (!p.scene_path.empty()) p.scene = load_planning_scene(p.scene_path, frames);
+  // Allowed-collision names that are neither a link nor an object allow nothing: said once (MotionBenchMaker's
+  // scenes name links of other Baxter models).
+  std::set<std::string> known;
+  for (const auto& link : p.figure->links()) known.insert(link.name);
+  for (const auto& o : p.scene.environment.obstacles) known.insert(o.id);
+  std::vector<std::string> unknown;
+  for (const auto& name : p.scene.allowed_names)
+    if (!known.count(name) && std::find(unknown.begin(), unknown.end(), name) == unknown.end()) unknown.push_back(name);
+  if (!unknown.empty())
+    p.warnings.push_back(p.scene_path + ":" + std::to_string(p.scene.allowed_line) + ": " +
+                         (unknown.size() == 1 ? std::string("1 name of the allowed collision matrix is")
+                                              : std::to_string(unknown.size()) + " names of the allowed collision matrix are") +
+                         " neither a link of figure '" + p.figure->name() + "' nor an object of the scene, ignored (the first: '" +
+                         unknown.front() + "')");
 }
 
 }  // namespace
