@@ -1,5 +1,6 @@
 #include "model/urdf_loader.h"
 
+#include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -29,7 +30,36 @@ namespace {
 struct UrdfDocument {
   std::map<std::string, int> joint_line, link_line;
   std::map<std::string, int> joint_order;  // document position
+  struct JointLinks { std::string name, parent, child; int line; };
+  std::vector<JointLinks> joint_links;
 };
+
+/// The elements of a URDF <joint>, and the attributes of those urdfdom reads: anything else is a typo that
+/// urdfdom would pass over in silence (a misspelt `lower` is a limit of 0).
+const std::set<std::string> kJointElements = {"origin", "parent", "child", "axis", "limit", "mimic", "dynamics",
+                                              "calibration", "safety_controller"};
+const std::map<std::string, std::vector<const char*>> kJointElementAttributes = {
+    {"origin", {"xyz", "rpy"}},
+    {"parent", {"link"}},
+    {"child", {"link"}},
+    {"axis", {"xyz"}},
+    {"limit", {"lower", "upper", "effort", "velocity"}},
+    {"mimic", {"joint", "multiplier", "offset"}},
+    {"dynamics", {"damping", "friction"}},
+    {"calibration", {"rising", "falling", "reference_position"}},
+    {"safety_controller", {"soft_lower_limit", "soft_upper_limit", "k_position", "k_velocity"}}};
+
+/// Throws when element `e` has an attribute not in `allowed`.
+void check_attributes(const std::string& path, const TiXmlElement* e, const std::vector<const char*>& allowed) {
+  for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    const std::string n = a->Name();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* x) { return n == x; })) {
+      std::string list;
+      for (const char* x : allowed) list += (list.empty() ? "" : ", ") + std::string(x);
+      throw InputError(path, e->Row(), "<" + std::string(e->Value()) + "> attribute '" + n + "': expected " + list);
+    }
+  }
+}
 
 /// The deepest nesting of elements that TinyXML may parse: it parses recursively, so a deeper file would
 /// overflow the stack before it could be rejected (URDFs and SRDFs nest a few levels).
@@ -144,6 +174,8 @@ const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) 
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     throw InputError(path, robot ? robot->Row() : 0, "expected a <robot> root element");
+  if (const TiXmlElement* second = robot->NextSiblingElement())
+    throw InputError(path, second->Row(), "a second root element <" + std::string(second->Value()) + ">: an XML document has one");
   return robot;
 }
 
@@ -163,7 +195,6 @@ UrdfDocument read_document(const std::string& path) {
       if (t != "revolute" && t != "continuous" && t != "prismatic" && t != "fixed")
         throw InputError(path, e->Row(), "joint '" + std::string(name) + "' has type '" + t +
                                              "': expected revolute, continuous, prismatic or fixed");
-      d.joint_line[name] = e->Row();
       d.joint_order[name] = order++;
       // The joints must make a tree of the links: one parent per link, no joint from a link to itself.
       const TiXmlElement* pe = e->FirstChildElement("parent");
@@ -179,8 +210,27 @@ UrdfDocument read_document(const std::string& path) {
           throw InputError(path, e->Row(), "link '" + std::string(child) + "' is the child of joints '" +
                                                it->second.second + "' and '" + name + "': a link has one parent");
       }
+      check_attributes(path, e, {"name", "type"});
+      if (!d.joint_line.emplace(name, e->Row()).second)
+        throw InputError(path, e->Row(), "a second joint named '" + std::string(name) + "' (the first: line " +
+                                             std::to_string(d.joint_line[name]) + ")");
+      std::set<std::string> children;
       for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string ck = c->Value();
+        if (!kJointElements.count(ck))
+          throw InputError(path, c->Row(), "joint '" + std::string(name) + "': unknown element <" + ck +
+                                               "> (expected origin, parent, child, axis, limit, mimic, dynamics, "
+                                               "calibration or safety_controller)");
+        if (!children.insert(ck).second)
+          throw InputError(path, c->Row(), "joint '" + std::string(name) + "': a second <" + ck + ">");
+        if (const auto known = kJointElementAttributes.find(ck); known != kJointElementAttributes.end())
+          check_attributes(path, c, known->second);
+        if (ck == "mimic" && t == "fixed")
+          throw InputError(path, c->Row(), "joint '" + std::string(name) + "': <mimic> on a fixed joint");
+        if (ck == "limit" && t != "fixed")
+          for (const char* required : {"effort", "velocity"})
+            if (!c->Attribute(required))
+              throw InputError(path, c->Row(), "joint '" + std::string(name) + "': <limit> needs " + required);
         if (ck == "origin") { check_numbers(path, c, "xyz", 3, false, kMaxLength_m); check_numbers(path, c, "rpy", 3, false); }
         else if (ck == "axis") check_numbers(path, c, "xyz", 3, false);
         else if (ck == "limit") {
@@ -195,9 +245,17 @@ UrdfDocument read_document(const std::string& path) {
           check_numbers(path, c, "offset", 1, false);
         }
       }
+      if ((t == "revolute" || t == "prismatic") && !children.count("limit"))
+        throw InputError(path, e->Row(), "joint '" + std::string(name) + "' (" + t +
+                                             ") needs <limit lower upper effort velocity>");
+      for (const char* end : {"parent", "child"})
+        if (!children.count(end)) throw InputError(path, e->Row(), "joint '" + std::string(name) + "' needs <" + end + " link=...>");
+      d.joint_links.push_back({name, parent ? parent : "", child ? child : "", e->Row()});
     } else if (kind == "link") {
       if (!name) throw InputError(path, e->Row(), "<link> without a name");
-      d.link_line[name] = e->Row();
+      if (!d.link_line.emplace(name, e->Row()).second)
+        throw InputError(path, e->Row(), "a second link named '" + std::string(name) + "' (the first: line " +
+                                             std::to_string(d.link_line[name]) + ")");
       for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string ck = c->Value();
         if (ck != "collision" && ck != "visual") continue;
@@ -212,6 +270,20 @@ UrdfDocument read_document(const std::string& path) {
         }
       }
     }
+  }
+  if (d.link_line.empty()) throw InputError(path, robot->Row(), "the URDF has no <link>");
+  for (const auto& j : d.joint_links)
+    for (const std::string& l : {j.parent, j.child})
+      if (!l.empty() && !d.link_line.count(l))
+        throw InputError(path, j.line, "joint '" + j.name + "' names link '" + l + "', which the URDF does not have");
+  // One root: every other link the child of a joint.
+  std::vector<std::string> roots;
+  for (const auto& [link, line] : d.link_line)
+    if (!parent_of.count(link)) roots.push_back(link);
+  if (roots.size() > 1) {
+    std::sort(roots.begin(), roots.end(), [&](const std::string& x, const std::string& y) { return d.link_line[x] < d.link_line[y]; });
+    throw InputError(path, d.link_line[roots[1]], "links '" + roots[0] + "' and '" + roots[1] +
+                                                      "' are both roots (the child of no joint): a URDF is one tree");
   }
   // Following parents from any link must end at a root, not come back round.
   for (const auto& [link, up] : parent_of) {
@@ -232,7 +304,14 @@ struct SrdfDocument {
   struct Reference { bool link; std::string name; int line; };
   std::vector<Reference> references;
   std::set<std::string> virtual_joints;
+  /// Top-level elements that are not SRDF's (a misspelt <disable_collisions> disables nothing): file:line notes.
+  std::vector<std::string> unknown_elements;
 };
+
+/// The top-level elements of an SRDF (MoveIt's format).
+const std::set<std::string> kSrdfElements = {"group", "group_state", "end_effector", "virtual_joint", "passive_joint",
+                                             "disable_collisions", "enable_collisions", "disable_default_collisions",
+                                             "link_sphere_approximation", "joint_property"};
 
 SrdfDocument read_srdf(const std::string& path) {
   if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open SRDF file (missing or not a file)");
@@ -240,6 +319,14 @@ SrdfDocument read_srdf(const std::string& path) {
   const TiXmlElement* robot = load_robot_xml(path, doc);
   SrdfDocument s;
   if (const char* n = robot->Attribute("name")) s.robot = n;
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string kind = e->Value();
+    if (kind == "link" || kind == "joint")
+      throw InputError(path, e->Row(), "<" + kind + "> at the top level: this is a URDF, expected an SRDF (MoveIt's "
+                                       "groups and disabled collisions)");
+    if (!kSrdfElements.count(kind))
+      s.unknown_elements.push_back(path + ":" + std::to_string(e->Row()) + ": unknown SRDF element <" + kind + ">, ignored");
+  }
   for (const TiXmlElement* e = robot->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {
     const char* a = e->Attribute("link1");
@@ -315,8 +402,21 @@ Figure load_figure(const FigureSource& source, std::vector<std::string>* warning
   const UrdfDocument doc = read_document(path);
   std::ifstream in(path);
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // urdfdom reports through console_bridge, naming its own source file and line (which read like the URDF's):
+  // its messages are taken into ours instead.
+  struct Collect : console_bridge::OutputHandler {
+    std::string errors;
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+      if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
+    }
+  } collect;
+  console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
+  console_bridge::useOutputHandler(&collect);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) throw InputError(path, 0, "urdfdom rejected the URDF (missing link, cycle, or a malformed element)");
+  console_bridge::useOutputHandler(previous);
+  if (!model)
+    throw InputError(path, 0, "urdfdom rejected the URDF" + (collect.errors.empty() ? std::string(" (a malformed element)")
+                                                                                  : ": " + collect.errors));
   auto line_of_link = [&](const std::string& n) { auto it = doc.link_line.find(n); return it == doc.link_line.end() ? 0 : it->second; };
   auto line_of_joint = [&](const std::string& n) { auto it = doc.joint_line.find(n); return it == doc.joint_line.end() ? 0 : it->second; };
 
@@ -506,6 +606,7 @@ Figure load_figure(const FigureSource& source, std::vector<std::string>* warning
     if (unknown && warnings)
       warnings->push_back(source.srdf_path + ": " + std::to_string(unknown) + " references to links or joints the URDF does not have, ignored (the first, line " +
                           std::to_string(first->line) + ": " + (first->link ? "link '" : "joint '") + first->name + "')");
+    if (warnings) warnings->insert(warnings->end(), srdf.unknown_elements.begin(), srdf.unknown_elements.end());
     disabled = srdf.disabled;
   }
   return Figure(model->getName(), std::move(links), std::move(bodies), std::move(joints), disabled);
