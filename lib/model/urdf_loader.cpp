@@ -458,8 +458,13 @@ Figure load_figure(const FigureSource& source, std::vector<std::string>* warning
           std::ostringstream key;
           key << std::setprecision(17) << file << "|" << scale.x() << "," << scale.y() << "," << scale.z();
           auto it = mesh_cache.find(key.str());
-          if (it == mesh_cache.end())
-            it = mesh_cache.emplace(key.str(), std::make_shared<const TriangleMesh>(load_mesh(file, scale))).first;
+          if (it == mesh_cache.end()) {
+            try {
+              it = mesh_cache.emplace(key.str(), std::make_shared<const TriangleMesh>(load_mesh(file, scale))).first;
+            } catch (const InputError& e) {  // the URDF's line too: the fault may be its scale as well as the mesh
+              throw InputError(path, line_of_link(ul->name), "link '" + ul->name + "': collision mesh: " + e.what());
+            }
+          }
           ps.shape = Shape::from_mesh(it->second, file);
           break;
         }

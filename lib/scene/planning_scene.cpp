@@ -93,7 +93,11 @@ Shape read_mesh(const yaml::File& f, const YAML::Node& m, const std::string& whe
   if (m["resource"]) {
     if (m["vertices"] || m["triangles"]) f.fail(m, where + ": give either resource or vertices/triangles");
     const std::string path = f.relative_path(m["resource"], where + " resource");
-    return Shape::from_mesh(std::make_shared<const TriangleMesh>(load_mesh(path, scale)), path);
+    try {
+      return Shape::from_mesh(std::make_shared<const TriangleMesh>(load_mesh(path, scale)), path);
+    } catch (const InputError& e) {  // the scene's line too: the fault may be its scale as well as the mesh
+      f.fail(m, where + ": " + e.what());
+    }
   }
   TriangleMesh mesh;
   const YAML::Node vs = f.required(m, "vertices", where);

@@ -219,6 +219,18 @@ Problem load_problem(const std::string& path, const std::vector<std::string>& pa
     p.goal = configuration_from_names(*p.figure, read_named(f, goal, "goal", key_node(root, "goal")), true, path,
                                       yaml::File::line(goal), p.warnings);
   }
+  // A groups file plans its joints alone: one that moves between start and goal must be in a group.
+  if (!p.groups_path.empty()) {
+    std::set<std::string> grouped;
+    for (const auto& g : p.groups) grouped.insert(g.joints.begin(), g.joints.end());
+    for (int d = 0; d < p.figure->dof_count(); ++d)
+      if (!grouped.count(p.figure->dof_names()[d]) && std::abs(p.start[d] - p.goal[d]) > 1e-12) {
+        const yaml::File g(p.groups_path);
+        throw InputError(p.groups_path, yaml::File::line(g.root()["groups"]),
+                         "joint '" + p.figure->dof_names()[d] + "' is in no group, but its start and goal differ (" +
+                             number_text(p.start[d]) + " and " + number_text(p.goal[d]) + "): a group must move it");
+      }
+  }
   return p;
 }
 

@@ -1,0 +1,3 @@
+format: anthroplan-groups/1
+groups:
+  - {branch: arm, joints: [j2]}
