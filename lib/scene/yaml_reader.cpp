@@ -1,5 +1,6 @@
 #include "scene/yaml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,11 +12,16 @@
 namespace anthroplan::yaml {
 
 File::File(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_);
+  std::ifstream in(path_, std::ios::binary);
   if (!std::filesystem::is_regular_file(path_) || !in) throw InputError(path_, 0, "cannot open file (missing or not a file)");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // YAML is text: a NUL byte (binary data, a file cut in a copy) would be read as something else.
+  if (const size_t nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(path_, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')),
+                     "a NUL byte: expected YAML text");
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(in);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
   }
