@@ -501,6 +501,15 @@ class Planner {
     const int kVariants = settings_.lookahead ? 2 * kPerMode : kPerMode;
     // Each group's last path found, for the variant that keeps away from it.
     std::vector<std::vector<std::vector<double>>> last_path(n);
+    // Per group, the paths its variants found since it was last reached from the group before (the earlier
+    // groups' paths unchanged since), from each of which the later groups failed, and the backtracks that took
+    // (the last one, back to this group, included); and the backtrack count when it found its current path.
+    struct FailedPath {
+      std::vector<std::vector<double>> path;
+      int backtracks;
+    };
+    std::vector<std::vector<FailedPath>> failed_paths(n);
+    std::vector<int> found_at_backtracks(n, 0);
     // Per group, each cell's verdicts, two bits each (0 unknown, 1 free, 2 forbidden; one byte per cell, so
     // that a grid's verdicts take few pages: a page's first touch costs about 12 us on this machine): bits 0-1
     // for the group's own query (query_for(k, false)), shared by its lookahead guesses and its variants;
@@ -766,6 +775,28 @@ class Planner {
           assumed = true;
         }
       }
+      // A variant that finds a path the later groups already failed from would have them search and fail
+      // alike again (their searches depend on the earlier paths alone), spending as many backtracks: where the
+      // budget holds them and this group has a variant left, that is taken as done (the backtracks counted,
+      // the next variant tried) instead of done again. The same plan, in less time.
+      if (found.found && !assumed) {
+        const auto failed = std::find_if(failed_paths[k].begin(), failed_paths[k].end(),
+                                         [&](const FailedPath& f) { return f.path == found.path; });
+        if (failed != failed_paths[k].end() && variant[k] + 1 < kVariants &&
+            r.backtracks + failed->backtracks <= settings_.backtrack_budget) {
+          if (settings_.progress)
+            settings_.progress("group " + std::to_string(k) + ": the same path as an earlier variant's, from which the "
+                               "later groups found none; its next variant");
+          r.backtracks += failed->backtracks;
+          ++variant[k];
+          for (int j = k + 1; j < n; ++j) {
+            variant[j] = pose_mode[j] = 0;
+            failed_paths[j].clear();
+          }
+          continue;
+        }
+        found_at_backtracks[k] = r.backtracks;
+      }
       if (found.found) {
         GroupOutcome out;
         out.assumed = assumed;
@@ -792,6 +823,7 @@ class Planner {
         if (k < n) {
           variant[k] = pose_mode[k] = 0;
           verdicts[k].reset(0);
+          failed_paths[k].clear();
         }
         continue;
       }
@@ -833,7 +865,12 @@ class Planner {
         return;
       }
       ++variant[back];
-      for (int j = back + 1; j < n; ++j) variant[j] = pose_mode[j] = 0;
+      // The path group `back` holds is one its later groups failed from.
+      failed_paths[back].push_back({last_path[back], r.backtracks - found_at_backtracks[back]});
+      for (int j = back + 1; j < n; ++j) {
+        variant[j] = pose_mode[j] = 0;
+        failed_paths[j].clear();
+      }
       if (settings_.progress)
         settings_.progress("group " + std::to_string(k) + ": " + found.failure + "; backtracking to group " + std::to_string(back));
       k = back;

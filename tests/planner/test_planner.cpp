@@ -490,10 +490,17 @@ TEST(Planner, BacktrackingFindsADifferentWayWhereClearanceAndSearchCannot) {
   PlannerSettings s;
   s.lookahead = false;  // the paper's groups: the base does not see the disc
   s.repair = false;     // only backtracking can solve it
+  ProgressLines log;
+  s.progress = log.sink();
   const PlanResult r = plan(p, s);
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   EXPECT_TRUE(r.certified);
   EXPECT_GE(r.backtracks, 4);  // more clearance, the other search, no clearance, then away from the path
+  // The first three find the base's north path again, from which the disc's group failed: counted as the
+  // backtracks they would take, not searched again.
+  EXPECT_EQ(log.count("group 0: the same path as an earlier variant's"), 3);
+  EXPECT_EQ(log.count("group 1: goal region unreachable"), 1);
+  s.progress = nullptr;
   double least_y = 1e9;
   for (const auto& q : r.trajectory) least_y = std::min(least_y, q[p.figure->find_dof("base_y")]);
   EXPECT_LT(least_y, -0.4);  // through the south corridor
