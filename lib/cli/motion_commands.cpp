@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "cli/problem_options.h"
+#include "core/error.h"
 #include "io/gltf_export.h"
 #include "collision/exact_replay.h"
 #include "io/recorded_plan.h"
@@ -87,6 +88,9 @@ Loaded load(const std::vector<std::string>& args, const std::function<bool(const
     const fs::path named(out.plan.problem);
     const fs::path beside = fs::path(args[0]).parent_path() / named;
     problem.problem = fs::exists(named) || named.is_absolute() || !fs::exists(beside) ? named.string() : beside.string();
+    if (!fs::exists(problem.problem))
+      throw InputError(args[0], 0, "the record's problem '" + out.plan.problem + "' is not found (as given, or beside the "
+                                   "record: " + beside.string() + "); name the problem file after the record");
   }
   problem.validate();
   out.problem = problem.load();
@@ -197,7 +201,10 @@ int verify_command(const std::vector<std::string>& args) {
         std::cout << "  NOT within the joint limits: points outside them " << r.points_outside_limits << "; the first, point "
                   << r.limit_point << ": " << figure.dof_names()[r.limit_dof] << " by " << number(r.limit_excess) << "\n";
       }
-      if (r.colliding_configurations == 0) {
+      if (r.collisions_skipped) {
+        std::cout << "  collisions not replayed: the trajectory leaves the joint limits, and replaying it at this step "
+                     "would take too many configurations\n";
+      } else if (r.colliding_configurations == 0) {
         std::cout << "  collision-free\n";
       } else {
         std::cout << "  NOT collision-free: configurations in collision " << r.colliding_configurations << "; the first ";

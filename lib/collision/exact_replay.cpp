@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -65,10 +66,16 @@ ReplayReport replay_exactly(const CollisionWorld& world, const Eigen::VectorXd& 
     pieces[k] = segment_pieces(trajectory[k], trajectory[k + 1], settings.step);
     total += static_cast<double>(pieces[k]);
   }
-  if (total > settings.max_configurations)
-    throw std::invalid_argument("replaying the trajectory at a step of " + std::to_string(settings.step) +
-                                " takes " + std::to_string(total) + " configurations, more than " +
-                                std::to_string(settings.max_configurations));
+  if (total > settings.max_configurations) {
+    if (report.points_outside_limits > 0) {
+      report.collisions_skipped = true;
+      return report;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "replaying the trajectory at a step of %g takes %.4g configurations, more than %.4g",
+                  settings.step, total, settings.max_configurations);
+    throw std::invalid_argument(text);
+  }
   auto collides = [&](const Eigen::VectorXd& q, std::vector<Contact>* contacts) {
     FigureState state;
     forward_kinematics(figure, q, state);

@@ -41,11 +41,14 @@ struct ReplayReport {
   double collision_at = 0.0;
   std::vector<Contact> contacts;
   double length = 0.0;  ///< joint-space length (FORMATS.md's length_rad)
+  /// The collision replay was not made: the trajectory leaves the joint limits (refuted already) and is so
+  /// long at the step that the replay would take more than settings.max_configurations configurations.
+  bool collisions_skipped = false;
 
   /// Every claim holds: a trajectory, from the start to the goal, within the limits, free of collisions.
   bool valid(double tolerance) const {
     return points > 0 && start_error <= tolerance && goal_error <= tolerance && points_outside_limits == 0 &&
-           colliding_configurations == 0;
+           colliding_configurations == 0 && !collisions_skipped;
   }
 };
 
@@ -53,7 +56,8 @@ struct ReplayReport {
 /// every point and, on each segment, the configurations that cut it into equal pieces no longer than
 /// settings.step on any joint, each checked by the exact backend; the ends against `start` and `goal`; every
 /// point against the joint limits. @throws std::invalid_argument when a point has the wrong size or the
-/// replay would take more than settings.max_configurations configurations.
+/// replay of a trajectory within the limits would take more than settings.max_configurations configurations
+/// (one outside them is reported so, with collisions_skipped).
 ReplayReport replay_exactly(const CollisionWorld& world, const Eigen::VectorXd& start, const Eigen::VectorXd& goal,
                             const std::vector<Eigen::VectorXd>& trajectory, const ReplaySettings& settings = {});
 

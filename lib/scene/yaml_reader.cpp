@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <yaml-cpp/eventhandler.h>
+#include <sstream>
+#include <map>
 
 #include "core/error.h"
 #include "geometry/shape.h"
@@ -21,17 +24,95 @@ File::File(std::string path) : path_(std::move(path)) {
                      "a NUL byte: expected YAML text");
   std::vector<YAML::Node> documents;
   try {
+    check_events(text);
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path_, e.mark.line >= 0 ? e.mark.line + 1 : 0, "malformed YAML: " + e.msg);
   }
-  // One document: a second one after "---" would be ignored, and what it says lost without a word.
   std::vector<YAML::Node> given;
   for (const YAML::Node& d : documents)
     if (d.IsDefined() && !d.IsNull()) given.push_back(d);
-  if (given.size() > 1) throw InputError(path_, line(given[1]), "a second YAML document: expected one");
   if (given.empty()) throw InputError(path_, 0, "empty YAML document");
   root_ = given.front();
+}
+
+namespace {
+
+/// Walks a YAML text's parse events before it is loaded: a second document (whose content would be ignored,
+/// and what it says lost without a word), a key given twice in any map (yaml-cpp keeps the first, Python
+/// the last: the same file would say two things), and text after a document that yaml-cpp's loader would
+/// read as empty documents without end (a stray comma after a closing bracket: yaml-cpp 0.7, issue 1040).
+class EventCheck : public YAML::EventHandler {
+ public:
+  explicit EventCheck(const std::string& path) : path_(path) {}
+  int documents = 0;      // with content
+  bool content = false;   // in the current document
+  YAML::Mark start;       // the current document's start
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    content = false;
+    start = mark;
+    frames_.clear();
+  }
+  void OnDocumentEnd() override {
+    if (content && ++documents > 1)
+      throw InputError(path_, first_line_ + 1, "a second YAML document (or text after the first): expected one");
+  }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
+    node(mark, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    frames_.push_back({false, true, {}});
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(mark, nullptr);
+    frames_.push_back({true, true, {}});
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map;
+    bool key_next;                      // in a map: the next node is a key
+    std::map<std::string, int> keys;    // scalar keys seen, with their lines
+  };
+  /// A node starts: in a map, a key or a value in turn; a scalar key seen before is an error.
+  void node(const YAML::Mark& mark, const std::string* scalar) {
+    if (!content) first_line_ = mark.line;
+    content = true;
+    if (frames_.empty() || !frames_.back().map) return;
+    Frame& f = frames_.back();
+    if (f.key_next && scalar) {
+      const auto [it, fresh] = f.keys.emplace(*scalar, mark.line + 1);
+      if (!fresh)
+        throw InputError(path_, mark.line + 1, "duplicate key '" + scalar->substr(0, 60) + "' (the first at line " +
+                                                   std::to_string(it->second) + ")");
+    }
+    f.key_next = !f.key_next;
+  }
+  const std::string& path_;
+  std::vector<Frame> frames_;
+  int first_line_ = 0;
+};
+
+}  // namespace
+
+void File::check_events(const std::string& text) const {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  EventCheck check(path_);
+  int empty_in_a_row = 0;
+  while (parser.HandleNextDocument(check)) {
+    // An empty document that starts where the one before did: the parser makes no progress.
+    empty_in_a_row = check.content ? 0 : empty_in_a_row + 1;
+    if (empty_in_a_row > 8)
+      throw InputError(path_, check.start.line + 1, "malformed YAML: text after the end of the document (a stray "
+                                                    "',' or ']' after its last bracket?)");
+  }
 }
 
 void File::fail(const YAML::Node& at, const std::string& what) const { throw InputError(path_, line(at), what); }
@@ -65,9 +146,12 @@ YAML::Node File::required(const YAML::Node& parent, const char* key, const std::
 double File::number(const YAML::Node& n, const std::string& what) const {
   if (!n.IsScalar()) fail(n, what + ": expected a number");
   const std::string s = n.Scalar();
+  // A quoted scalar is a string ("1.5" in JSON), and strtod's other spellings (hex, "inf") are not YAML's or
+  // JSON's numbers.
+  if (n.Tag() == "!") fail(n, what + ": '" + s + "' is a quoted string, expected a number");
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end == s.c_str() || *end != '\0') {
+  if (s.empty() || end == s.c_str() || *end != '\0' || s.find_first_not_of("0123456789+-.eE") != std::string::npos) {
     // YAML spellings of special values
     if (s == ".nan" || s == ".NaN" || s == ".NAN" || s == ".inf" || s == "-.inf" || s == ".Inf" || s == "-.Inf")
       fail(n, what + ": non-finite value '" + s + "'");
@@ -79,6 +163,8 @@ double File::number(const YAML::Node& n, const std::string& what) const {
 
 std::string File::string(const YAML::Node& n, const std::string& what) const {
   if (!n.IsScalar()) fail(n, what + ": expected a string");
+  // An escaped NUL ("\u0000") would cut a path or a name short where it is used.
+  if (n.Scalar().find('\0') != std::string::npos) fail(n, what + ": a NUL character in a string");
   return n.Scalar();
 }
 

@@ -13,7 +13,8 @@ namespace anthroplan::yaml {
 
 class File {
  public:
-  /// Loads and parses `path`. @throws InputError for a missing file or malformed YAML (with its line).
+  /// Loads and parses `path`. @throws InputError for a missing file or malformed YAML (with its line), a
+  /// second document, a key given twice in any map, a NUL byte.
   explicit File(std::string path);
   const std::string& path() const { return path_; }
   const YAML::Node& root() const { return root_; }
@@ -41,6 +42,8 @@ class File {
   std::string relative_path(const YAML::Node& n, const std::string& what) const;
 
  private:
+  /// The parse-event checks of File(): a second document, duplicate keys, text after the document.
+  void check_events(const std::string& text) const;
   std::string path_;
   YAML::Node root_;
 };

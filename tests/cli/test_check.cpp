@@ -287,6 +287,38 @@ TEST(VerifyCommand, ConfirmsAPlannedRecordAndRefutesOneCutThroughTheShelf) {
     EXPECT_EQ(run_anthroplan(std::string("verify ") + (*options ? record_path + " " + options : std::string()),
                              test::kData).exit_code, 2) << options;
   EXPECT_EQ(run_anthroplan("verify " + dir.path() + "/missing.json", test::kData).exit_code, 2);
+
+  // Broken records (found by fuzzing): bad input, named; never an unbounded parse or a claim left unchecked.
+  auto edited = [&](const std::string& from, const std::string& to) {
+    std::string text = record;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  const size_t length_at = record.find("\"length_rad\":") + 13;
+  const std::string length_value = record.substr(length_at, record.find(',', length_at) - length_at);
+  const std::pair<std::string, std::string> broken[] = {
+      {edited("\"status\":\"solved\"", "\"status\":\"solved\",\"status\":\"no_path\""), "duplicate key 'status'"},
+      {record.substr(0, record.rfind('}') + 1) + ",", "a second YAML document (or text after the first)"},
+      {edited("\"length_rad\":", "\"length_radd\":"), "metrics: missing key 'length_rad'"},
+      {edited("\"status\":\"solved\"", "\"status\":\"bogus\""), "status 'bogus': expected solved"},
+      {edited("\"length_rad\":" + length_value, "\"length_rad\":\"" + length_value + "\""), "is a quoted string"},
+      {edited("\"joint_trajectory\":{", "\"joint_trajectory\":1,\"x\":{"), "joint_trajectory: expected a map"}};
+  int k = 0;
+  for (const auto& [text, message] : broken) {
+    const CommandRun r = run_anthroplan("verify " + write("broken" + std::to_string(k++) + ".json", text) +
+                                            " problems/human_clutter.yaml", test::kData);
+    EXPECT_EQ(r.exit_code, 2) << message << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+  // A point far outside the limits: refuted (exit 1) without replaying ten billion configurations.
+  const size_t second = record.find(key, first + 1) + key.size();
+  const CommandRun far = run_anthroplan(
+      "verify " + write("far.json", record.substr(0, second) + "1e10" + record.substr(record.find(',', second))) +
+          " problems/human_clutter.yaml", test::kData);
+  EXPECT_EQ(far.exit_code, 1) << far.err;
+  EXPECT_NE(far.out.find("NOT within the joint limits"), std::string::npos) << far.out;
+  EXPECT_NE(far.out.find("collisions not replayed"), std::string::npos) << far.out;
 }
 
 }  // namespace
