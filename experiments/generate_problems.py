@@ -1109,6 +1109,11 @@ def anthroplan_check(binary, path):
         raise GenerationError(f"anthroplan check {path}: {e}")
     if proc.returncode not in (0, 1):
         raise GenerationError(f"anthroplan check {path}: exit {proc.returncode}: {proc.stderr.strip()}")
+    # The brief verdict line ("NAME start ok goal ok"): a binary that exits 0 without it checked nothing.
+    line = proc.stdout.strip().splitlines()[-1].split() if proc.stdout.strip() else []
+    if len(line) < 5 or line[-4] != "start" or line[-2] != "goal" or (proc.returncode == 0) != (line[-3] == line[-1] == "ok"):
+        raise GenerationError(f"anthroplan check {path}: no verdict line (\"NAME start ok goal ok\") in its output: "
+                              f"is {binary} anthroplan?")
     return proc.returncode
 
 
@@ -1253,6 +1258,10 @@ def parse_args(argv):
     ap.add_argument("--list", action="store_true", help="print the families and their parameters")
     a = ap.parse_args(argv)
     if a.list:
+        others = [o for o, v in (("--family", a.family), ("--difficulty", a.difficulty), ("--count", a.count),
+                                 ("--seed", a.seed), ("-o", a.output)) if v is not None]
+        if others:
+            raise UsageError(f"--list takes no other option (it lists every family), not {', '.join(others)}")
         return a
     missing = [o for o, v in (("--family", a.family), ("--difficulty", a.difficulty), ("--count", a.count),
                               ("--seed", a.seed), ("-o", a.output)) if v is None]
@@ -1273,17 +1282,37 @@ def parse_args(argv):
     if not (os.path.isfile(a.anthroplan) and os.access(a.anthroplan, os.X_OK)):
         raise UsageError(f"--anthroplan: no executable {a.anthroplan} (build first, or name the binary)")
     a.anthroplan = os.path.abspath(a.anthroplan)
+    if not a.output.strip():
+        raise UsageError("-o: expected the directory of the set, not an empty path")
     out = os.path.abspath(a.output)
     if os.path.exists(out) and not os.path.isdir(out):
         raise UsageError(f"-o {a.output}: exists and is not a directory")
-    if os.path.isdir(out) and os.listdir(out) and not a.force:
-        raise UsageError(f"-o {a.output}: directory exists and is not empty (--force replaces it)")
+    if os.path.isdir(out) and os.listdir(out):
+        if not a.force:
+            raise UsageError(f"-o {a.output}: directory exists and is not empty (--force replaces it)")
+        # --force replaces a generated set, never another directory (-o . would be the working directory).
+        if not is_generated_set(out):
+            raise UsageError(f"-o {a.output}: not a generated set (no index.yaml of format anthroplan-generated/1): "
+                             f"--force replaces only a set this program wrote")
+        if out == os.path.abspath(os.getcwd()) or os.path.commonpath([out, os.getcwd()]) == out:
+            raise UsageError(f"-o {a.output}: the working directory or one above it")
     parent = os.path.dirname(out)
     if os.path.exists(parent) and not os.path.isdir(parent):
         raise UsageError(f"-o {a.output}: {parent} is not a directory")
     a.output = out
     a.abort = threading.Event()
     return a
+
+
+def is_generated_set(path):
+    """Whether `path` holds a set this program wrote: its index.yaml says format anthroplan-generated/1."""
+    index = os.path.join(path, "index.yaml")
+    try:
+        with open(index, encoding="utf-8") as f:
+            head = f.read(4096)
+    except (OSError, UnicodeDecodeError):
+        return False
+    return any(line.strip() == "format: anthroplan-generated/1" for line in head.splitlines())
 
 
 def main(argv):
@@ -1346,4 +1375,8 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except BrokenPipeError:  # the output's reader stopped early (| head): not an error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)

@@ -125,6 +125,10 @@ def main():
             "no output": ok,
             "unknown option": ok + ["-o", bad_out, "--colour", "red"],
             "occupied output": ok + ["-o", occupied],
+            # --force replaces only a set this program wrote (an empty -o was the working directory, deleted)
+            "occupied output, forced": ok + ["-o", occupied, "--force"],
+            "empty output, forced": ok + ["-o", "", "--force"],
+            "list with a family": ["--list", "--family", "nope"],
         }
         for what, args in cases.items():
             r = generate(binary, *args)
