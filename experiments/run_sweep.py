@@ -35,6 +35,7 @@ import argparse
 import concurrent.futures
 import hashlib
 import json
+import math
 import os
 import platform
 import resource
@@ -46,6 +47,8 @@ import time
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The OMPL planners `anthroplan plan --planner ompl:NAME` takes (its --help lists them; the sweep test checks).
+OMPL_PLANNERS = ("RRTConnect", "PRM", "LazyPRM", "KPIECE1", "BiTRRT", "RRTstar", "QRRT")
 KNOWN_KEYS = {"format", "name", "time_limit_s", "memory_limit_mb", "problems", "planners", "settings", "seeds"}
 
 
@@ -53,11 +56,36 @@ class SweepError(Exception):
     pass
 
 
+class UniqueKeyLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, but a key given twice in a mapping is an error (PyYAML keeps the last)."""
+
+
+def _unique_mapping(loader, node, deep=False):
+    seen = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if isinstance(key, (str, int, float, bool)) and key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r} (the first at line {seen[key] + 1})", key_node.start_mark)
+        if isinstance(key, (str, int, float, bool)):
+            seen[key] = key_node.start_mark.line
+    return loader.construct_mapping(node, deep=deep)
+
+
+UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _unique_mapping)
+
+
+def _number(value, positive=True):
+    """Whether `value` is a real number (not a bool, not NaN or infinite), and positive if asked."""
+    return (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+            and (value > 0 or not positive))
+
+
 def load_sweep(path):
     try:
-        with open(path) as f:
-            sweep = yaml.safe_load(f)
-    except (OSError, yaml.YAMLError) as e:
+        with open(path, encoding="utf-8") as f:
+            sweep = yaml.load(f, Loader=UniqueKeyLoader)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise SweepError(f"{path}: {e}")
     if not isinstance(sweep, dict):
         raise SweepError(f"{path}: expected a mapping with format: anthroplan-sweep/1")
@@ -69,11 +97,27 @@ def load_sweep(path):
     for key in ("name", "problems", "planners", "seeds"):
         if key not in sweep:
             raise SweepError(f"{path}: missing key '{key}'")
-    if not isinstance(sweep["seeds"], list) or not all(isinstance(s, int) and s >= 0 for s in sweep["seeds"]):
-        raise SweepError(f"{path}: seeds: expected a list of non-negative integers")
+    if not isinstance(sweep["name"], str) or not sweep["name"].strip():
+        raise SweepError(f"{path}: name: expected a string")
+    for key in ("problems", "planners"):
+        if not isinstance(sweep[key], list) or not sweep[key]:
+            raise SweepError(f"{path}: {key}: expected a non-empty list")
+    if (not isinstance(sweep["seeds"], list) or not sweep["seeds"]
+            or not all(isinstance(s, int) and not isinstance(s, bool) and 0 <= s < 2**63 for s in sweep["seeds"])):
+        raise SweepError(f"{path}: seeds: expected a non-empty list of non-negative integers")
+    if len(set(sweep["seeds"])) != len(sweep["seeds"]):
+        raise SweepError(f"{path}: seeds: a seed listed twice")
     sweep.setdefault("time_limit_s", 10)
     sweep.setdefault("memory_limit_mb", 4000)
     sweep.setdefault("settings", [{"label": "default", "args": []}])
+    if not _number(sweep["time_limit_s"]) or sweep["time_limit_s"] > 86400:
+        raise SweepError(f"{path}: time_limit_s: expected a number of seconds in (0, 86400], got {sweep['time_limit_s']!r}")
+    if (not isinstance(sweep["memory_limit_mb"], int) or isinstance(sweep["memory_limit_mb"], bool)
+            or not 256 <= sweep["memory_limit_mb"] <= 1 << 22):
+        raise SweepError(f"{path}: memory_limit_mb: expected a whole number of MB in 256..4194304, got "
+                         f"{sweep['memory_limit_mb']!r}")
+    if not isinstance(sweep["settings"], list) or not sweep["settings"]:
+        raise SweepError(f"{path}: settings: expected a non-empty list of {{label: L, args: [...]}}")
     return sweep
 
 
@@ -99,6 +143,8 @@ def expand_problems(sweep, build_dir):
             unknown = ", ".join(sorted(str(k) for k in set(p) - {"mbm", "first", "generated"}))
             raise SweepError(f"problem {p!r}: unknown key(s) {unknown} (expected {{mbm: SET, first: N}} or "
                              f"{{generated: DIR}})")
+        if isinstance(p, dict) and "generated" in p and not isinstance(p["generated"], str):
+            raise SweepError(f"problem {p!r}: {{generated: DIR}}, DIR a path")
         if isinstance(p, str):
             path = os.path.join(ROOT, p)
             if not os.path.isfile(path):
@@ -125,6 +171,9 @@ def expand_problems(sweep, build_dir):
         elif isinstance(p, dict) and "generated" in p:
             raise SweepError(f"problem {p!r}: {{generated: DIR}} takes no other key")
         elif isinstance(p, dict) and set(p) <= {"mbm", "first"} and "mbm" in p:
+            first = p.get("first", 1)
+            if not isinstance(p["mbm"], str) or not isinstance(first, int) or isinstance(first, bool) or first < 1:
+                raise SweepError(f"problem {p!r}: expected {{mbm: SET, first: N}}, SET a name and N at least 1")
             directory = os.path.join(build_dir, "mbm", "problems", p["mbm"])
             if not os.path.isdir(directory):
                 raise SweepError(f"problem set {p['mbm']}: no directory {directory} (build first)")
@@ -141,7 +190,7 @@ def expand_runs(sweep, build_dir):
         for entry in sweep["planners"]:
             # A planner: its name (cgroups, ompl:NAME), or {name: LABEL, planner: P, args: [...]}, a variant of
             # P under its own name (its identity), with arguments of its own before the setting's.
-            if isinstance(entry, str):
+            if isinstance(entry, str) and entry:
                 planner, name, planner_args = entry, entry, []
             elif (isinstance(entry, dict) and {"name", "planner"} <= set(entry) <= {"name", "planner", "args"}
                   and isinstance(entry["name"], str) and isinstance(entry["planner"], str)
@@ -149,9 +198,17 @@ def expand_runs(sweep, build_dir):
                 planner, name, planner_args = entry["planner"], entry["name"], [str(a) for a in entry.get("args", [])]
             else:
                 raise SweepError(f"planner {entry!r}: expected a name or {{name: LABEL, planner: P, args: [...]}}")
+            if planner != "cgroups" and not (planner.startswith("ompl:") and planner[5:] in OMPL_PLANNERS):
+                raise SweepError(f"planner {entry!r}: unknown planner {planner!r} (expected cgroups or ompl:NAME, "
+                                 f"NAME one of {', '.join(OMPL_PLANNERS)})")
             for setting in sweep["settings"]:
-                if not isinstance(setting, dict) or set(setting) - {"label", "args"} or "label" not in setting:
-                    raise SweepError(f"setting {setting!r}: expected {{label: L, args: [...]}}")
+                if (not isinstance(setting, dict) or set(setting) - {"label", "args"} or "label" not in setting
+                        or not isinstance(setting["label"], str) or not setting["label"]
+                        or not isinstance(setting.get("args", []), list)
+                        or not all(isinstance(a, (str, int, float)) and not isinstance(a, bool)
+                                   for a in setting.get("args", []))):
+                    raise SweepError(f"setting {setting!r}: expected {{label: L, args: [...]}} (args a list of "
+                                     f"strings and numbers)")
                 for seed in sweep["seeds"]:
                     identity = {"problem": problem, "planner": name, "setting": setting["label"], "seed": seed}
                     key = hashlib.sha1(json.dumps(identity, sort_keys=True).encode()).hexdigest()[:16]
@@ -159,6 +216,13 @@ def expand_runs(sweep, build_dir):
                                             "--time-limit", str(sweep["time_limit_s"]), "--quiet"]
                             + planner_args + [str(a) for a in setting.get("args", [])])
                     runs.append({"id": key, "identity": identity, "args": args})
+    # Each run one identity: two alike would write the same record (a planner, a problem or a setting label
+    # listed twice).
+    seen = {}
+    for r in runs:
+        if r["id"] in seen:
+            raise SweepError(f"run {r['identity']} listed twice (a problem, planner name or setting label repeats)")
+        seen[r["id"]] = r
     return runs
 
 
@@ -235,7 +299,8 @@ def execute(run, binary, out_dir, time_limit_s, memory_limit_mb, origin):
     try:
         proc = subprocess.run([binary, "plan"] + run["args"] + ["-o", record_path], cwd=ROOT, preexec_fn=limits,
                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=time_limit_s + 30)
-        code, err = proc.returncode, proc.stderr.decode(errors="replace")[-2000:]
+        # Its first lines: anthroplan's message comes first (a usage text may follow it).
+        code, err = proc.returncode, proc.stderr.decode(errors="replace")[:2000]
     except subprocess.TimeoutExpired:
         code, err = "killed", f"killed after {time_limit_s + 30} s"
     except OSError as e:  # the binary itself cannot start (missing, or being rebuilt): not this run's fault
@@ -265,6 +330,12 @@ def main():
     if a.out:
         a.out = os.path.abspath(a.out)
     try:
+        if a.jobs < 1:
+            raise SweepError(f"--jobs: expected at least 1, not {a.jobs}")
+        if a.out and os.path.exists(a.out) and not os.path.isdir(a.out):
+            raise SweepError(f"--out {a.out}: exists and is not a directory")
+        if not (os.path.isfile(a.anthroplan) and os.access(a.anthroplan, os.X_OK)):
+            raise SweepError(f"--anthroplan: cannot start {a.anthroplan}: no such executable (build first, or name the binary)")
         sweep = load_sweep(a.sweep)
         runs = expand_runs(sweep, os.path.dirname(a.anthroplan))
     except SweepError as e:
@@ -279,6 +350,7 @@ def main():
     lock = threading.Lock()
     started = time.monotonic()
     count = 0
+    bad_input = []  # runs whose arguments or inputs anthroplan refused (exit 2): recorded as crashed
     if not a.quiet:
         print(f"{sweep['name']}: {len(runs)} runs, {len(runs) - len(todo)} already recorded, {len(todo)} to go "
               f"on {a.jobs} processes", file=sys.stderr)
@@ -295,6 +367,8 @@ def main():
                         g.cancel()
                     print(f"\nrun_sweep: {e}; the runs recorded so far are kept: rerun to resume", file=sys.stderr)
                     return 2
+                if record.get("status") == "crashed" and record["failure"]["reason"].startswith("exit 2:"):
+                    bad_input.append(record)
                 with lock:
                     records.write(json.dumps(record, sort_keys=True) + "\n")
                     records.flush()
@@ -311,6 +385,13 @@ def main():
             return 130
     if show:
         print(file=sys.stderr)
+    if bad_input:
+        first = bad_input[0]
+        message = first["failure"]["reason"][len("exit 2:"):].strip().splitlines()
+        print(f"run_sweep: {len(bad_input)} runs had bad input (anthroplan plan exit 2), recorded as crashed; the "
+              f"first, {first['run']['problem']} {first['run']['planner']} [{first['run']['setting']}]: "
+              f"{message[0] if message else 'no message'}", file=sys.stderr)
+        return 2
     return 0
 
 

@@ -41,7 +41,9 @@ def main():
             f.write(SWEEP)
         out = os.path.join(tmp, "out")
         first = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary, "--quiet")
-        check(first.returncode == 0, f"first sweep exit {first.returncode}: {first.stderr}")
+        # The broken setting's runs are recorded as crashed, and the sweep says so in its exit status and a line.
+        check(first.returncode == 2 and "2 runs had bad input" in first.stderr and "--resolution expects an integer"
+              in first.stderr, f"first sweep exit {first.returncode}: {first.stderr}")
         with open(os.path.join(out, "records.jsonl")) as f:
             records = [json.loads(line) for line in f if line.strip()]
         check(len(records) == 4, f"4 records expected, got {len(records)}")
@@ -65,7 +67,7 @@ def main():
             f.writelines(lines[:3])
             f.write(lines[3][: len(lines[3]) // 2])
         repaired = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary, "--quiet")
-        check(repaired.returncode == 0, f"repair: {repaired.stderr}")
+        check(repaired.returncode in (0, 2), f"repair: {repaired.stderr}")
         with open(os.path.join(out, "records.jsonl")) as f:
             try:
                 parsed = [json.loads(line) for line in f if line.strip()]
@@ -76,7 +78,7 @@ def main():
         # Relative --out and --anthroplan mean the caller's directory, not the repository root.
         rel = subprocess.run([sys.executable, os.path.join(ROOT, "experiments/run_sweep.py"), sweep, "--out", "rel",
                               "--anthroplan", os.path.relpath(binary, tmp), "--quiet"], cwd=tmp, capture_output=True, text=True)
-        check(rel.returncode == 0, f"relative paths: {rel.stderr}")
+        check(rel.returncode == 2 and "bad input" in rel.stderr, f"relative paths: {rel.stderr}")
         with open(os.path.join(tmp, "rel", "records.jsonl")) as f:
             statuses = sorted(json.loads(line)["status"] for line in f if line.strip())
         check(statuses == ["crashed", "crashed", "solved", "solved"], f"relative paths: statuses {statuses}")
@@ -93,8 +95,7 @@ def main():
         missing = run("experiments/run_sweep.py", sweep, "--out", os.path.join(tmp, "missing"), "--anthroplan",
                       os.path.join(tmp, "no-such-binary"), "--quiet")
         check(missing.returncode == 2 and "cannot start" in missing.stderr, f"missing binary: {missing.stderr}")
-        with open(os.path.join(tmp, "missing", "records.jsonl")) as f:
-            check(f.read() == "", "a binary that cannot start records nothing")
+        check(not os.path.exists(os.path.join(tmp, "missing")), "a binary that cannot start: nothing written")
         # A planner variant under its own name, with arguments of its own.
         variant_sweep = os.path.join(tmp, "variant.yaml")
         with open(variant_sweep, "w") as f:

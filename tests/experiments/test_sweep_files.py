@@ -61,6 +61,47 @@ def main():
                     and "lazy" in p.get("args", []) and "cells" in p.get("args", [])]
             check(bool(lazy), f"{name}: lacks anthroplan's lazy cell search")
             check(len(set(sweep["seeds"])) >= 10, f"{name}: {len(set(sweep['seeds']))} seeds, expected at least 10")
+    # The runner's own list of OMPL planners is the binary's.
+    check(set("ompl:" + n for n in run_sweep.OMPL_PLANNERS) == known, f"run_sweep.OMPL_PLANNERS: {run_sweep.OMPL_PLANNERS}")
+    # Broken sweep files (found by fuzzing): a SweepError naming the key, never a traceback or a silent default.
+    import tempfile
+    good = ("format: anthroplan-sweep/1\nname: t\ntime_limit_s: 2\nproblems: [data/problems/human_simple.yaml]\n"
+            "planners: [cgroups]\nseeds: [1]\n")
+    broken = {
+        "duplicate key": good + "seeds: [2]\n",
+        "time limit 0": good.replace("time_limit_s: 2", "time_limit_s: 0"),
+        "time limit a string": good.replace("time_limit_s: 2", "time_limit_s: '2'"),
+        "time limit NaN": good.replace("time_limit_s: 2", "time_limit_s: .nan"),
+        "memory limit 1 MB": good + "memory_limit_mb: 1\n",
+        "memory limit null": good + "memory_limit_mb: null\n",
+        "a bool seed": good.replace("seeds: [1]", "seeds: [true]"),
+        "a seed twice": good.replace("seeds: [1]", "seeds: [1, 1]"),
+        "no seeds": good.replace("seeds: [1]", "seeds: []"),
+        "planners a string": good.replace("planners: [cgroups]", "planners: cgroups"),
+        "planners null": good.replace("planners: [cgroups]", "planners: null"),
+        "an unknown planner": good.replace("planners: [cgroups]", "planners: [ompl:Nope]"),
+        "a planner twice": good.replace("planners: [cgroups]", "planners: [cgroups, cgroups]"),
+        "problems null": good.replace("problems: [data/problems/human_simple.yaml]", "problems: null"),
+        "a problem twice": good.replace("[data/problems/human_simple.yaml]",
+                                        "[data/problems/human_simple.yaml, data/problems/human_simple.yaml]"),
+        "settings args null": good + "settings: [{label: a, args: null}]\n",
+        "settings null": good + "settings: null\n",
+        "mbm first 0": good.replace("[data/problems/human_simple.yaml]", "[{mbm: bookshelf_tall_both_arms_easy_baxter, first: 0}]"),
+        "mbm first a string": good.replace("[data/problems/human_simple.yaml]", "[{mbm: x, first: abc}]"),
+        "mbm a list": good.replace("[data/problems/human_simple.yaml]", "[{mbm: [a]}]"),
+    }
+    with tempfile.TemporaryDirectory() as tmp:
+        for what, text in broken.items():
+            path = os.path.join(tmp, "s.yaml")
+            with open(path, "w") as f:
+                f.write(text)
+            try:
+                run_sweep.expand_runs(run_sweep.load_sweep(path), build_dir)
+                check(False, f"broken sweep ({what}): accepted")
+            except run_sweep.SweepError:
+                pass
+            except Exception as e:  # noqa: BLE001 (a traceback is the failure being tested for)
+                check(False, f"broken sweep ({what}): {type(e).__name__}: {e}")
     for f in failures:
         print("FAIL:", f)
     print(f"{len(sweeps)} sweeps checked, {len(failures)} failures")
