@@ -6,13 +6,17 @@ A line of records.jsonl is one result record (FORMATS.md) with the run's identit
 
     load_records(paths) -> [(where, record)], where = "FILE:LINE"; raises RecordError("FILE:LINE: what") on a
                            line that is not a JSON object, lacks the identity or a field the scripts rely on,
-                           has an unknown status, or repeats a run (same problem, planner, setting, seed)
+                           has an unknown status or format, a time or metric that is not a finite number, or
+                           repeats a run (same problem, planner, setting, seed); on a file that is empty, not
+                           UTF-8 or not readable. Files ending in .gz are read through gzip.
     succeeded(record)   -> True iff status is "solved" and metrics.certified is true
     time_to_solution(record) -> times_s.total (s, the whole time: planning, smoothing, certifying)
     time_limit(records) -> the largest settings.time_limit_s (s) of the records, or None
     local_problem(named) -> the problem file a record names, in this checkout (None when not found)
 """
+import gzip
 import json
+import math
 import numbers
 import os
 
@@ -27,7 +31,8 @@ class RecordError(Exception):
 
 
 def is_number(v):
-    return isinstance(v, numbers.Real) and not isinstance(v, bool)
+    """A real, finite number (not a bool, not NaN or infinite)."""
+    return isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
 
 
 def _check(record, where):
@@ -41,12 +46,14 @@ def _check(record, where):
             raise RecordError(f"{where}: missing key 'run.{key}'")
         if not isinstance(run[key], kind) or isinstance(run[key], bool):
             raise RecordError(f"{where}: run.{key}: expected {kind.__name__}, got {run[key]!r}")
+    if record.get("format") != "anthroplan-result/1":
+        raise RecordError(f"{where}: format: expected anthroplan-result/1, got {record.get('format')!r}")
     status = record.get("status")
     if status not in STATUSES:
         raise RecordError(f"{where}: status: expected one of {', '.join(STATUSES)}, got {status!r}")
     times = record.get("times_s")
-    if times is not None and (not isinstance(times, dict) or not is_number(times.get("total"))):
-        raise RecordError(f"{where}: times_s.total: expected a number, got {times!r}")
+    if times is not None and (not isinstance(times, dict) or not is_number(times.get("total")) or times["total"] < 0):
+        raise RecordError(f"{where}: times_s.total: expected a number of seconds >= 0, got {times!r}")
     metrics = record.get("metrics")
     if metrics is not None and not isinstance(metrics, dict):
         raise RecordError(f"{where}: metrics: expected an object, got {metrics!r}")
@@ -55,32 +62,39 @@ def _check(record, where):
             raise RecordError(f"{where}: metrics.certified: expected true or false for a solved run")
         if times is None:
             raise RecordError(f"{where}: missing key 'times_s' for a solved run")
+        for key in ("length_rad", "min_clearance_m", "smoothness"):  # absent or null: not measured (slim archives)
+            if metrics.get(key) is not None and not is_number(metrics[key]):
+                raise RecordError(f"{where}: metrics.{key}: expected a number, got {metrics[key]!r}")
 
 
-def load_records(paths):
-    """All records of the files, in order, as (where, record). Blank lines are skipped."""
+def load_records(paths, unique=True):
+    """All records of the files, in order, as (where, record). Blank lines are skipped. With `unique`, a run
+    recorded twice is an error (a table or a plot would count it twice)."""
     out, seen = [], {}
     for path in paths:
         try:
-            f = open(path)
-        except OSError as e:
-            raise RecordError(f"{path}: {e.strerror}")
-        with f:
-            for n, line in enumerate(f, 1):
-                if not line.strip():
-                    continue
-                where = f"{path}:{n}"
-                try:
-                    record = json.loads(line)
-                except ValueError as e:
-                    raise RecordError(f"{where}: not JSON ({e})")
-                _check(record, where)
-                run = record["run"]
-                identity = (run["problem"], run["planner"], run["setting"], run["seed"])
-                if identity in seen:
-                    raise RecordError(f"{where}: run {identity} is recorded twice (first at {seen[identity]})")
-                seen[identity] = where
-                out.append((where, record))
+            f = gzip.open(path, "rt", encoding="utf-8") if path.endswith(".gz") else open(path, encoding="utf-8")
+            lines = f.read().splitlines()
+            f.close()
+        except (OSError, EOFError, UnicodeDecodeError) as e:
+            raise RecordError(f"{path}: {getattr(e, 'strerror', None) or e}")
+        if not any(line.strip() for line in lines):
+            raise RecordError(f"{path}: no records (an empty file)")
+        for n, line in enumerate(lines, 1):
+            if not line.strip():
+                continue
+            where = f"{path}:{n}"
+            try:
+                record = json.loads(line)
+            except ValueError as e:
+                raise RecordError(f"{where}: not JSON ({e})")
+            _check(record, where)
+            run = record["run"]
+            identity = (run["problem"], run["planner"], run["setting"], run["seed"])
+            if unique and identity in seen:
+                raise RecordError(f"{where}: run {identity} is recorded twice (first at {seen[identity]})")
+            seen[identity] = where
+            out.append((where, record))
     return out
 
 

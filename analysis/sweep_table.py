@@ -11,28 +11,26 @@ With --by-set, the problems of a set (MotionBenchMaker or generated: named SET/N
 """
 import argparse
 import collections
-import gzip
-import json
+import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import records as records_module  # noqa: E402  (analysis/records.py: the one reader of records)
+
 
 def load(path):
-    records = []
-    with (gzip.open(path, "rt") if path.endswith(".gz") else open(path)) as f:
-        for n, line in enumerate(f, 1):
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                records.append(json.loads(line))
-            except ValueError as e:
-                print(f"{path}:{n}: skipped, not JSON ({e})", file=sys.stderr)
-    return records
+    """The records of a sweep's JSONL file (gzip when it ends in .gz), strictly (analysis/records.py)."""
+    return [r for _, r in records_module.load_records([path])]
 
 
 def solved(r):
     return r.get("status") == "solved" and r.get("metrics", {}).get("certified") is True
+
+
+def measured(records, key):
+    """The records' metrics[key] where measured (slim archives may drop some)."""
+    return [r["metrics"][key] for r in records if records_module.is_number(r["metrics"].get(key))]
 
 
 def median(values):
@@ -52,7 +50,11 @@ def main():
     ap.add_argument("-o", "--output")
     a = ap.parse_args()
     budgets = [float(b) for b in a.budgets.split(",")]
-    records = load(a.records)
+    try:
+        records = load(a.records)
+    except records_module.RecordError as e:
+        print(f"sweep_table.py: {e}", file=sys.stderr)
+        return 2
     groups = collections.OrderedDict()
     settings = {r["run"]["setting"] for r in records}
     for r in sorted(records, key=lambda r: (r["run"]["problem"], r["run"]["planner"], r["run"]["setting"])):
@@ -69,9 +71,9 @@ def main():
         best[problem][planner] = t
         rows.append([problem, planner, str(len(rs))] +
                     [f"{sum(1 for x in times if x <= b)}/{len(rs)}" for b in budgets] +
-                    [fmt(t, ".3f"), fmt(median([r["metrics"]["length_rad"] for r in ok]), ".2f"),
-                     fmt(median([r["metrics"]["min_clearance_m"] for r in ok]), ".4f"),
-                     fmt(median([r["metrics"]["smoothness"] for r in ok]), ".4f")])
+                    [fmt(t, ".3f"), fmt(median(measured(ok, "length_rad")), ".2f"),
+                     fmt(median(measured(ok, "min_clearance_m")), ".4f"),
+                     fmt(median(measured(ok, "smoothness")), ".4f")])
     ratio_rows = []
     for problem, by_planner in best.items():
         ours = [t for p, t in by_planner.items() if p.startswith("cgroups") and t is not None]

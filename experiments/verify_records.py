@@ -17,7 +17,6 @@ replayed (its problem not found, the replay's own error).
 """
 import argparse
 import concurrent.futures
-import gzip
 import json
 import os
 import re
@@ -30,6 +29,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "experiments"))
 sys.path.insert(0, os.path.join(ROOT, "analysis"))
 import run_sweep  # noqa: E402
+import records  # noqa: E402
 from records import local_problem  # noqa: E402
 
 
@@ -38,25 +38,12 @@ class VerifyError(Exception):
 
 
 def read_records(path):
-    """(where, record) for every line of a JSONL file (gzip when it ends in .gz)."""
-    opener = gzip.open if path.endswith(".gz") else open
+    """(where, record) for every line of a sweep's JSONL file (gzip when it ends in .gz), strictly: the
+    analysis scripts' reader (analysis/records.py), so that what one replays the others count."""
     try:
-        with opener(path, "rt") as f:
-            lines = f.read().splitlines()
-    except (OSError, EOFError) as e:
-        raise VerifyError(f"{path}: {e}")
-    out = []
-    for n, line in enumerate(lines, 1):
-        if not line.strip():
-            continue
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as e:
-            raise VerifyError(f"{path}:{n}: not a JSON record ({e})")
-        if not isinstance(record, dict) or record.get("format") != "anthroplan-result/1":
-            raise VerifyError(f"{path}:{n}: expected a result record (format anthroplan-result/1)")
-        out.append((f"{path}:{n}", record))
-    return out
+        return records.load_records([path], unique=False)
+    except records.RecordError as e:
+        raise VerifyError(str(e))
 
 
 MBM_LABEL = re.compile(r"^(?P<set>[A-Za-z0-9_]+)/(?P<n>\d{4})$")

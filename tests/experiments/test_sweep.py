@@ -91,6 +91,17 @@ def main():
             g.write(f.read())
         zipped = run("analysis/sweep_table.py", os.path.join(tmp, "records.jsonl.gz"))
         check(zipped.returncode == 0 and zipped.stdout == table.stdout, f"gzipped records: {zipped.stderr}")
+        # Records the table cannot trust: exit 2 naming the line, not a table without the row.
+        with open(os.path.join(out, "records.jsonl")) as f:
+            lines = [line for line in f if line.strip()]
+        for what, text, message in (("a cut line", lines[0] + lines[1][:40], ":2: not JSON"),
+                                    ("an empty file", "", "no records"),
+                                    ("a run twice", lines[0] + lines[0], "recorded twice")):
+            bad = os.path.join(tmp, "bad.jsonl")
+            with open(bad, "w") as f:
+                f.write(text)
+            r = run("analysis/sweep_table.py", bad)
+            check(r.returncode == 2 and message in r.stderr, f"table of {what}: exit {r.returncode}: {r.stderr}")
         # A binary that cannot start stops the sweep (exit 2, nothing recorded for it), not every run.
         missing = run("experiments/run_sweep.py", sweep, "--out", os.path.join(tmp, "missing"), "--anthroplan",
                       os.path.join(tmp, "no-such-binary"), "--quiet")

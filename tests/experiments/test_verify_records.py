@@ -82,7 +82,7 @@ def main(binary):
         with open(os.path.join(tmp, "junk.jsonl"), "w") as f:
             f.write("{not json\n")
         p = run(binary, os.path.join(tmp, "junk.jsonl"))
-        assert p.returncode == 2 and "junk.jsonl:1: not a JSON record" in p.stderr, p.stderr
+        assert p.returncode == 2 and "junk.jsonl:1: not JSON" in p.stderr, p.stderr
         assert run(binary, os.path.join(tmp, "missing.jsonl")).returncode == 2
         assert run(binary, good, "--jobs", "0").returncode == 2
         assert run(binary, good, "--step", "0").returncode == 2
