@@ -95,8 +95,8 @@ def main(argv=None):
     try:
         if a.jobs < 1:
             raise VerifyError("--jobs expects a count >= 1")
-        if not a.step > 0:
-            raise VerifyError("--step expects a positive number")
+        if not 0 < a.step <= 0.1:
+            raise VerifyError("--step expects a number in (0, 0.1] (rad)")
         if not os.access(a.anthroplan, os.X_OK):
             raise VerifyError(f"{a.anthroplan}: no anthroplan binary (build first, or give --anthroplan)")
         records = [wr for path in a.records for wr in read_records(path)]

@@ -58,7 +58,7 @@ const std::string kVerifyHelp = std::string(
     kProblemHelp +
     "Options:\n"
     "  --step X         the largest joint motion between checked configurations, rad (m for translations;\n"
-    "                   default 0.01)\n"
+    "                   default 0.01, at most 0.1)\n"
     "  --threads N      threads (default 0: all cores; the verdict is the same at any count)\n"
     "  --package-path DIR   where package:// meshes are looked up (repeatable)\n"
     "Exit status: 0 every claim holds, 1 one does not, 2 bad input (a record that is not solved among it).\n";
@@ -162,7 +162,8 @@ int verify_command(const std::vector<std::string>& args) {
     const Loaded loaded = load(args, [&](const std::vector<std::string>& a, size_t& i) {
       if (a[i] == "--step") {
         settings.step = option_double("--step", value(a, i));
-        if (!(settings.step > 0)) throw std::invalid_argument("--step expects a positive number");
+        // Above 0.1 rad a replay checks little more than the points themselves (a step of 1e308: the points alone).
+        if (!(settings.step > 0 && settings.step <= 0.1)) throw std::invalid_argument("--step expects a number in (0, 0.1] (rad)");
       } else if (a[i] == "--threads") {
         const int threads = option_int("--threads", value(a, i));
         if (threads < 0 || threads > kMaxThreads)

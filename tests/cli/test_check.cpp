@@ -283,7 +283,7 @@ TEST(VerifyCommand, ConfirmsAPlannedRecordAndRefutesOneCutThroughTheShelf) {
   const CommandRun none = run_anthroplan("verify " + write("unsolved.json", unsolved), test::kData);
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("not solved (status timeout)"), std::string::npos) << none.err;
-  for (const char* options : {"--step 0", "--step -1", "--step x", "--threads -1", "--frames 2", ""})
+  for (const char* options : {"--step 0", "--step -1", "--step x", "--step 1e308", "--threads -1", "--frames 2", ""})
     EXPECT_EQ(run_anthroplan(std::string("verify ") + (*options ? record_path + " " + options : std::string()),
                              test::kData).exit_code, 2) << options;
   EXPECT_EQ(run_anthroplan("verify " + dir.path() + "/missing.json", test::kData).exit_code, 2);
