@@ -266,9 +266,16 @@ def provenance(binary):
             "binary_sha256": sha256(binary) if os.path.isfile(binary) else None}
 
 
+def refused(record):
+    """Whether anthroplan refused the run as bad input (exit 2): recorded as crashed, redone when resumed."""
+    return (record.get("status") == "crashed" and isinstance(record.get("failure"), dict)
+            and str(record["failure"].get("reason", "")).startswith("exit 2:"))
+
+
 def done_ids(records_path):
     """Ids of the runs recorded in records_path. A line cut short by a crash of the runner itself is dropped
-    from the file (rewritten atomically), so that the records stay valid JSONL; that run is redone."""
+    from the file (rewritten atomically), so that the records stay valid JSONL; that run is redone. So is a
+    run anthroplan refused as bad input: a sweep file mended under the same labels runs it anew."""
     ids, kept, cut = set(), [], False
     if os.path.exists(records_path):
         with open(records_path) as f:
@@ -276,7 +283,11 @@ def done_ids(records_path):
                 if not line.strip():
                     continue
                 try:
-                    ids.add(json.loads(line)["run"]["id"])
+                    record = json.loads(line)
+                    if refused(record):
+                        cut = True
+                        continue
+                    ids.add(record["run"]["id"])
                     kept.append(line if line.endswith("\n") else line + "\n")
                 except (ValueError, KeyError, TypeError):
                     cut = True
@@ -367,7 +378,7 @@ def main():
                         g.cancel()
                     print(f"\nrun_sweep: {e}; the runs recorded so far are kept: rerun to resume", file=sys.stderr)
                     return 2
-                if record.get("status") == "crashed" and record["failure"]["reason"].startswith("exit 2:"):
+                if refused(record):
                     bad_input.append(record)
                 with lock:
                     records.write(json.dumps(record, sort_keys=True) + "\n")
@@ -388,9 +399,9 @@ def main():
     if bad_input:
         first = bad_input[0]
         message = first["failure"]["reason"][len("exit 2:"):].strip().splitlines()
-        print(f"run_sweep: {len(bad_input)} runs had bad input (anthroplan plan exit 2), recorded as crashed; the "
-              f"first, {first['run']['problem']} {first['run']['planner']} [{first['run']['setting']}]: "
-              f"{message[0] if message else 'no message'}", file=sys.stderr)
+        print(f"run_sweep: {len(bad_input)} runs had bad input (anthroplan plan exit 2), recorded as crashed (and "
+              f"run again when the sweep resumes); the first, {first['run']['problem']} {first['run']['planner']} "
+              f"[{first['run']['setting']}]: {message[0] if message else 'no message'}", file=sys.stderr)
         return 2
     return 0
 

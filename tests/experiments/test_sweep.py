@@ -56,8 +56,9 @@ def main():
             bad = by.get((planner, "broken"), {})
             check(bad.get("status") == "crashed" and "exit 2" in bad.get("failure", {}).get("reason", ""),
                   f"{planner}: the broken setting should be recorded as crashed with exit 2, got {bad.get('status')}")
+        # Resuming redoes the runs refused as bad input (a sweep file mended under the same labels), not the others.
         again = run("experiments/run_sweep.py", sweep, "--out", out, "--anthroplan", binary)
-        check(again.returncode == 0 and "4 already recorded, 0 to go" in again.stderr, f"resume: {again.stderr}")
+        check(again.returncode == 2 and "2 already recorded, 2 to go" in again.stderr, f"resume: {again.stderr}")
         with open(os.path.join(out, "records.jsonl")) as f:
             check(sum(1 for line in f if line.strip()) == 4, "resuming must not add records")
         # The runner itself killed mid-write leaves a cut line: the next call drops it and redoes that run.
