@@ -101,7 +101,7 @@ Loaded load(const std::vector<std::string>& args, const std::function<bool(const
 /// For render and export: the record's motion, which it must have.
 bool has_motion(const RecordedPlan& plan) {
   if (plan.points.empty())
-    throw std::invalid_argument(plan.path + ": the record has no trajectory (status " + plan.status + "): nothing to show");
+    throw InputError(plan.path, 0, "the record has no trajectory (status " + plan.status + "): nothing to show");
   return true;
 }
 
@@ -175,7 +175,7 @@ int verify_command(const std::vector<std::string>& args) {
       return true;
     }, [](const RecordedPlan& plan) {
       if (plan.status != "solved")
-        throw std::invalid_argument(plan.path + ": the record is not solved (status " + plan.status + "): nothing to verify");
+        throw InputError(plan.path, 0, "the record is not solved (status " + plan.status + "): nothing to verify");
       return true;
     });
     const RecordedPlan& plan = loaded.plan;
