@@ -22,7 +22,7 @@ void usage(std::ostream& out) {
          "  verify RESULT.json                      replay a solved record with the exact backend: collision-free,\n"
          "                                          within the limits, from the start to the goal?\n\n"
          "Run 'anthroplan <command> --help' for a command's options.\n"
-         "Exit status: 0 success, 1 a negative answer (invalid start/goal, a claim that does not hold), 2 bad input.\n";
+         "Exit status: 0 success, 1 a negative answer (invalid start/goal, a claim that does not hold), 2 bad input, 3 out of memory.\n";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 #include <iostream>
+#include <new>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -96,6 +97,9 @@ int run_command(const char* name, const char* help, const std::vector<std::strin
     std::cerr << "anthroplan " << name << ": " << e.what() << "\n";
   } catch (const std::invalid_argument& e) {
     std::cerr << "anthroplan " << name << ": " << e.what() << "\n" << help;
+  } catch (const std::bad_alloc&) {  // not bad input: the machine (or a memory limit) ran out
+    std::cerr << "anthroplan " << name << ": out of memory\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "anthroplan " << name << ": " << e.what() << "\n";
   }

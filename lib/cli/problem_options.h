@@ -38,7 +38,8 @@ double option_double(const std::string& option, const std::string& value);
 
 /// Runs a command's body: prints `help` and returns 0 for -h/--help; an option given twice (but
 /// --package-path, which adds up; -o and --output are one) is bad input; turns bad input (InputError,
-/// std::invalid_argument) and other failures into a message "anthroplan NAME: ..." and exit code 2.
+/// std::invalid_argument) and other failures into a message "anthroplan NAME: ..." and exit code 2, and
+/// running out of memory into exit code 3.
 int run_command(const char* name, const char* help, const std::vector<std::string>& args,
                 const std::function<int()>& body);
 

@@ -192,11 +192,11 @@ std::string result_record_json(const Problem& problem, const std::string& proble
 void write_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   fs::path target(path);
-  // A symbolic link is written through (its target replaced, the link kept); a dangling one is refused.
-  if (fs::is_symlink(fs::symlink_status(target))) {
-    std::error_code error;
-    target = fs::canonical(target, error);
-    if (error) throw std::runtime_error("cannot write " + path + ": a symbolic link to nothing (" + error.message() + ")");
+  // A symbolic link is written through: its target replaced (or made), the link kept.
+  for (int hops = 0; fs::is_symlink(fs::symlink_status(target)); ++hops) {
+    if (hops == 40) throw std::runtime_error("cannot write " + path + ": symbolic links in a loop");
+    const fs::path to = fs::read_symlink(target);
+    target = to.is_absolute() ? to : target.parent_path() / to;
   }
   if (target.has_parent_path() && !fs::exists(target.parent_path())) fs::create_directories(target.parent_path());
   const fs::file_status status = fs::status(target);

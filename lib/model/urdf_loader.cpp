@@ -32,6 +32,7 @@ struct UrdfDocument {
   std::map<std::string, int> joint_order;  // document position
   struct JointLinks { std::string name, parent, child; int line; };
   std::vector<JointLinks> joint_links;
+  std::vector<std::string> notes;  // warnings, "file:line: ..."
 };
 
 /// The elements of a URDF <joint>, and the attributes of those urdfdom reads: anything else is a typo that
@@ -221,10 +222,13 @@ UrdfDocument read_document(const std::string& path) {
       std::set<std::string> children;
       for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         const std::string ck = c->Value();
-        if (!kJointElements.count(ck))
-          throw InputError(path, c->Row(), "joint '" + std::string(name) + "': unknown element <" + ck +
-                                               "> (expected origin, parent, child, axis, limit, mimic, dynamics, "
-                                               "calibration or safety_controller)");
+        // Elements urdfdom does not read (a misspelt <limits>, a simulator's <gazebo>) are said, with their line.
+        if (!kJointElements.count(ck)) {
+          d.notes.push_back(path + ":" + std::to_string(c->Row()) + ": joint '" + std::string(name) +
+                            "': element <" + ck + "> is not URDF's (origin, parent, child, axis, limit, mimic, "
+                            "dynamics, calibration, safety_controller), ignored");
+          continue;
+        }
         if (!children.insert(ck).second)
           throw InputError(path, c->Row(), "joint '" + std::string(name) + "': a second <" + ck + ">");
         if (const auto known = kJointElementAttributes.find(ck); known != kJointElementAttributes.end())
@@ -404,6 +408,7 @@ Figure load_figure(const FigureSource& source, std::vector<std::string>* warning
   const std::string& path = source.urdf_path;
   if (!fs::is_regular_file(path)) throw InputError(path, 0, "cannot open URDF file (missing or not a file)");
   const UrdfDocument doc = read_document(path);
+  if (warnings) warnings->insert(warnings->end(), doc.notes.begin(), doc.notes.end());
   std::ifstream in(path);
   const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // urdfdom reports through console_bridge, naming its own source file and line (which read like the URDF's):
@@ -414,10 +419,12 @@ Figure load_figure(const FigureSource& source, std::vector<std::string>* warning
       if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors += (errors.empty() ? "" : "; ") + text;
     }
   } collect;
-  console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
+  struct Restore {
+    console_bridge::OutputHandler* previous = console_bridge::getOutputHandler();
+    ~Restore() { console_bridge::useOutputHandler(previous); }
+  } restore;
   console_bridge::useOutputHandler(&collect);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  console_bridge::useOutputHandler(previous);
   if (!model)
     throw InputError(path, 0, "urdfdom rejected the URDF" + (collect.errors.empty() ? std::string(" (a malformed element)")
                                                                                   : ": " + collect.errors));

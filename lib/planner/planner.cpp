@@ -788,6 +788,7 @@ class Planner {
             settings_.progress("group " + std::to_string(k) + ": the same path as an earlier variant's, from which the "
                                "later groups found none; its next variant");
           r.backtracks += failed->backtracks;
+          last_path[k] = found.path;  // as the search again would have left it (the path variant 4 keeps from)
           ++variant[k];
           for (int j = k + 1; j < n; ++j) {
             variant[j] = pose_mode[j] = 0;
@@ -795,9 +796,9 @@ class Planner {
           }
           continue;
         }
-        found_at_backtracks[k] = r.backtracks;
       }
       if (found.found) {
+        found_at_backtracks[k] = r.backtracks;
         GroupOutcome out;
         out.assumed = assumed;
         out.spec = g;

@@ -58,7 +58,9 @@ class EventCheck : public YAML::EventHandler {
     if (content && ++documents > 1)
       throw InputError(path_, first_line_ + 1, "a second YAML document (or text after the first): expected one");
   }
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+    if (!frames_.empty()) node(mark, nullptr);  // a null document ("---" with nothing after it) is empty
+  }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, nullptr); }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string& value) override {
     node(mark, &value);

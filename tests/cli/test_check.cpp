@@ -299,7 +299,8 @@ TEST(VerifyCommand, ConfirmsAPlannedRecordAndRefutesOneCutThroughTheShelf) {
   const std::string length_value = record.substr(length_at, record.find(',', length_at) - length_at);
   const std::pair<std::string, std::string> broken[] = {
       {edited("\"status\":\"solved\"", "\"status\":\"solved\",\"status\":\"no_path\""), "duplicate key 'status'"},
-      {record.substr(0, record.rfind('}') + 1) + ",", "a second YAML document (or text after the first)"},
+      {record.substr(0, record.rfind('}') + 1) + ",", "text after the end of the document"},
+      {record + "---\n{\"format\": 1}\n", "a second YAML document"},
       {edited("\"length_rad\":", "\"length_radd\":"), "metrics: missing key 'length_rad'"},
       {edited("\"status\":\"solved\"", "\"status\":\"bogus\""), "status 'bogus': expected solved"},
       {edited("\"length_rad\":" + length_value, "\"length_rad\":\"" + length_value + "\""), "is a quoted string"},
