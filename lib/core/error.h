@@ -18,4 +18,9 @@ class InputError : public std::runtime_error {
   int line_;
 };
 
+/// Text files are text: a NUL byte (binary data, a file cut in a copy) would be read as something else.
+/// @throws InputError at the line of the first NUL in `text` (read from `file`), saying it expected `kind`
+/// ("YAML text", "XML text").
+void reject_nul_bytes(const std::string& file, const std::string& text, const std::string& kind);
+
 }  // namespace anthroplan

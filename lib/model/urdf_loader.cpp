@@ -168,9 +168,7 @@ const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) 
   // Read once: checked for its depth, then parsed from the same text.
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (const size_t nul = text.find('\0'); nul != std::string::npos)
-    throw InputError(path, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')),
-                     "a NUL byte: expected XML text");
+  reject_nul_bytes(path, text, "XML text");
   if (text.find('<') == std::string::npos) throw InputError(path, 1, "not XML (no element): expected a <robot> document");
   check_xml_depth(path, text);
   doc.Parse(text.c_str());

@@ -1,6 +1,5 @@
 #include "scene/yaml_reader.h"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,10 +17,7 @@ File::File(std::string path) : path_(std::move(path)) {
   std::ifstream in(path_, std::ios::binary);
   if (!std::filesystem::is_regular_file(path_) || !in) throw InputError(path_, 0, "cannot open file (missing or not a file)");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // YAML is text: a NUL byte (binary data, a file cut in a copy) would be read as something else.
-  if (const size_t nul = text.find('\0'); nul != std::string::npos)
-    throw InputError(path_, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n')),
-                     "a NUL byte: expected YAML text");
+  reject_nul_bytes(path_, text, "YAML text");
   std::vector<YAML::Node> documents;
   try {
     check_events(text);
