@@ -114,10 +114,13 @@ void neighbours(const CspaceGrid& grid, int64_t cell, int temporal, std::vector<
 /// `allowed` says which cells may be entered (the start and goal always may); `step_cost` the cost of
 /// entering a cell (>= 1). Heuristics: Manhattan distance in cells to the other end (consistent with costs
 /// >= 1). Returns a least-cost path (stopping when either side's least f reaches the best meeting cost); ties
-/// broken by f, then depth, then cell index, so the path is deterministic.
+/// broken by f, then depth, then cell index, so the path is deterministic. With `bound`, it stops early,
+/// returning no path, once every path is proven to cost more than that: each side's least f is a lower bound
+/// of every path not met yet (consistent heuristics), so a search whose least cost is within the bound runs
+/// exactly as without it and returns the same path.
 template <class Allowed, class StepCost>
 std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t goal, bool temporal, Allowed allowed,
-                                StepCost step_cost) {
+                                StepCost step_cost, double bound = std::numeric_limits<double>::infinity()) {
   if (start == goal) return {start};
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // A cell's cost from a side's end is kept as its bits xor those of +inf, so that the zero bits of a fresh
@@ -181,6 +184,7 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   while (true) {
     const double ff = top_f(fwd), fb = top_f(bwd);
     if (ff == kInf || fb == kInf || std::max(ff, fb) >= best) break;
+    if (best > bound && std::max(ff, fb) > bound) return {};
     Side& side = fwd.open.size() <= bwd.open.size() ? fwd : bwd;
     Side& other = &side == &fwd ? bwd : fwd;
     const auto [f, neg_g, c] = side.open.top();
@@ -201,7 +205,7 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
       }
     }
   }
-  if (meet < 0) return {};
+  if (meet < 0 || best > bound) return {};
   std::vector<int64_t> path{meet};
   while (path.back() != start) path.push_back(fwd.parent[path.back()]);
   std::reverse(path.begin(), path.end());
@@ -450,14 +454,16 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     bool exhausted = false;
   };
   const bool cell_search = settings.search == GroupSearchSettings::Search::cells || temporal;
-  auto search_at = [&](int c) {
+  // One search at clearance c (the cell search: with paths of more than `bound` steps left out).
+  auto search_at = [&](int c, double bound = std::numeric_limits<double>::infinity()) {
     AtClearance out;
     Admissibility admissible_at_clearance(grid, forbidden, lazy, c, s, g);
     if (lazy) admissible_at_clearance.set_budget(settings.max_classified_cells);
     auto admissible = [&](int64_t cell) { return (avoided.empty() || !avoided[cell]) && admissible_at_clearance(cell); };
     std::vector<int64_t>& cells = out.cells;
     if (cell_search) {
-      cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; });
+      cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; },
+                         bound);
     } else {
       std::vector<char> ok(grid.cell_count());
       for (int64_t k = 0; k < grid.cell_count(); ++k) ok[k] = admissible(k);
@@ -520,6 +526,48 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       result.region_graph = std::move(at.region_graph);
     }
   };
+  auto found_at = [&](AtClearance& at, int c) {
+    result.found = true;
+    result.clearance_cells_used = c;
+    result.path = to_points(grid, at.cells, start, goal);
+    report_regions(at);
+    return result;
+  };
+  const bool budgeted = lazy && settings.max_classified_cells > 0;
+  if (cell_search && settings.clearance_detour > 0 && !budgeted) {
+    // The same choice as the loop below makes (searching from the highest clearance down, then giving way to
+    // a path at one cell less while the one kept is a detour), in fewer cells: clearance c is kept when it has
+    // a path and c - 1 has none or one that many times as short, so the search at c - 1 comes first and the
+    // search at c, bounded, stops where every path left is that long. A clearance that has no path at all (a
+    // wall of forbidden cells) is then found out before its search has explored every cell it can reach.
+    // Paths at clearance c use only cells free at 0, so without a path at 0 there is none at all.
+    const double detour = settings.clearance_detour;
+    std::vector<AtClearance> exact(static_cast<size_t>(std::max(0, settings.clearance_cells)) + 1);
+    std::vector<char> searched(exact.size(), 0);
+    auto exact_at = [&](int c) -> AtClearance& {
+      if (!searched[c]) {
+        exact[c] = search_at(c);
+        searched[c] = 1;
+      }
+      return exact[c];
+    };
+    for (int c = std::max(0, settings.clearance_cells); c >= 1; --c) {
+      AtClearance& lower = exact_at(c - 1);
+      if (c == 1 && lower.cells.empty()) break;
+      // Kept when at.size() <= lower.size() * detour: a path of at most that many cells, one step fewer.
+      AtClearance bounded;
+      AtClearance& at = lower.cells.empty() || searched[c] ? exact_at(c)
+                        : (bounded = search_at(c, static_cast<double>(lower.cells.size()) * detour - 1), bounded);
+      if (!at.cells.empty() && (lower.cells.empty() || static_cast<double>(lower.cells.size()) * detour >=
+                                                          static_cast<double>(at.cells.size())))
+        return found_at(at, c);
+    }
+    AtClearance& none = exact_at(0);
+    if (!none.cells.empty()) return found_at(none, 0);
+    report_regions(none);
+    result.failure = std::string(temporal ? "no temporal path" : "goal region unreachable") + " at " + res.str();
+    return result;
+  }
   for (int c = std::max(0, settings.clearance_cells); c >= 0; --c) {
     AtClearance at = search_at(c);
     if (!at.cells.empty()) {
@@ -536,11 +584,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
         at = std::move(lower);
         --c;
       }
-      result.found = true;
-      result.clearance_cells_used = c;
-      result.path = to_points(grid, at.cells, start, goal);
-      report_regions(at);
-      return result;
+      return found_at(at, c);
     }
     report_regions(at);
     if (at.exhausted) {

@@ -122,6 +122,75 @@ TEST(GroupSearch, ACellPathThatKeepsItsClearanceOnlyByADetourGivesWay) {
   }
 }
 
+TEST(GroupSearch, TheBoundedClearanceSearchChoosesAsTheSearchFromTheTopDownAndClassifiesNoMore) {
+  // Random maps of blobs (so that clearances 0, 1 and 2 each have paths on some, detours on others). The
+  // unbudgeted lazy search bounds its search at each clearance by the path one cell lower; a budget larger than
+  // the grid never binds but keeps the search from the highest clearance down, unbounded: the reference.
+  Rng rng(23);
+  int used[3] = {0, 0, 0}, unreachable = 0;
+  for (int map = 0; map < 60; ++map) {
+    const int dims = 2 + map % 2, n = dims == 2 ? 40 : 16;
+    std::vector<GridAxis> axes(dims, GridAxis{0, 1, n});
+    CspaceGrid probe(axes);
+    std::vector<char> blocked(probe.cell_count(), 0);
+    const int blobs = 4 + static_cast<int>(rng.uniform() * 10);
+    for (int b = 0; b < blobs; ++b) {
+      std::vector<double> centre(dims);
+      for (double& c : centre) c = rng.uniform();
+      const double radius = 0.05 + 0.15 * rng.uniform();
+      for (int64_t k = 0; k < probe.cell_count(); ++k) {
+        const std::vector<double> p = probe.centre(k);
+        double d2 = 0;
+        for (int a = 0; a < dims; ++a) d2 += (p[a] - centre[a]) * (p[a] - centre[a]);
+        if (d2 < radius * radius) blocked[k] = 1;
+      }
+    }
+    std::vector<double> start(dims, 0.03), goal(dims, 0.97);
+    blocked[probe.cell_of(start)] = blocked[probe.cell_of(goal)] = 0;
+    const CellTest test = [&](const std::vector<double>& p) { return blocked[probe.cell_of(p)] != 0; };
+    GroupSearchSettings s;
+    s.search = GroupSearchSettings::Search::cells;
+    s.evaluation = GroupSearchSettings::Evaluation::lazy;
+    s.clearance_cells = 2;
+    CspaceGrid bounded(axes), reference(axes);
+    const GroupSearchResult r = search_group(bounded, start, goal, test, s);
+    s.max_classified_cells = reference.cell_count() + 1;
+    const GroupSearchResult ref = search_group(reference, start, goal, test, s);
+    ASSERT_EQ(r.found, ref.found) << "map " << map;
+    EXPECT_EQ(r.path, ref.path) << "map " << map;
+    EXPECT_EQ(r.clearance_cells_used, ref.clearance_cells_used) << "map " << map;
+    EXPECT_LE(bounded.classified(), reference.classified()) << "map " << map;
+    if (!r.found) {
+      ++unreachable;
+      continue;
+    }
+    ++used[r.clearance_cells_used];
+    expect_path_free(bounded, r, test);
+  }
+  EXPECT_GT(used[0], 0);
+  EXPECT_GT(used[1], 0);
+  EXPECT_GT(used[2], 0);
+  EXPECT_GT(unreachable, 0);
+  // A wall across a long grid whose gap keeps clearance 1 at most: the search at clearance 2 has no path, and
+  // unbounded explores all the start's side can reach; bounded by the path at 1, it stops near the gap.
+  const std::vector<GridAxis> axes{{0, 1, 40}, {0, 1, 240}};
+  const CellTest gap = [](const std::vector<double>& p) {
+    return p[0] > 0.45 && p[0] < 0.55 && !(p[1] > 0.1 && p[1] < 0.1 + 3.0 / 240);
+  };
+  GroupSearchSettings s;
+  s.search = GroupSearchSettings::Search::cells;
+  s.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.clearance_cells = 2;
+  CspaceGrid bounded(axes), reference(axes);
+  const GroupSearchResult r = search_group(bounded, {0.1, 0.105}, {0.9, 0.105}, gap, s);
+  s.max_classified_cells = reference.cell_count() + 1;
+  const GroupSearchResult ref = search_group(reference, {0.1, 0.105}, {0.9, 0.105}, gap, s);
+  expect_path_free(bounded, r, gap);
+  EXPECT_EQ(r.clearance_cells_used, 1);
+  EXPECT_EQ(r.path, ref.path);
+  EXPECT_LT(2 * bounded.classified(), reference.classified()) << bounded.classified() << " against " << reference.classified();
+}
+
 TEST(GroupSearch, NoGapMeansNoPathWithAReason) {
   CspaceGrid grid = grid2(30);
   const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, wall_with_gap(2, 3), {});
