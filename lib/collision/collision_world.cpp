@@ -765,6 +765,11 @@ bool CollisionWorld::maybe_in_collision(const FigureState& state, const Collisio
 
 DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link, double tolerance_m,
                                              int budget) const {
+  return link_clearance_above(state, link, -kInf, tolerance_m, budget);
+}
+
+DistanceBound CollisionWorld::link_clearance_above(const FigureState& state, int link, double above_m,
+                                                   double tolerance_m, int budget) const {
   const LinkGeometry& g = links_[link];
   if (g.empty() || env_->pieces().empty()) return {kInf, kInf};
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
@@ -774,6 +779,9 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
     if (link_env_exact(state, link, nullptr, false)) return {sphere_lower - kClearanceSlack_m, 0.0};
     sphere_lower = 0.0;
   }
+  // The lower bound returned is the largest of the sphere bound and two that are no larger than the least
+  // upper bound found: once that is at most above_m (plus the slack), no refinement can lift it above.
+  if (above_m > -kInf && sphere_lower - kClearanceSlack_m > above_m) return {sphere_lower - kClearanceSlack_m, kInf};
   // The link is free, so its distance to the environment is the least distance of its surface.
   struct Node {
     Vec3 v[3];
@@ -811,6 +819,13 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
   };
   for (const auto& m : g.polyhedra_B)
     for (const auto& t : m.triangles) evaluate(X_WB * m.vertices[t[0]], X_WB * m.vertices[t[1]], X_WB * m.vertices[t[2]]);
+  auto cannot_exceed = [&] { return upper - kClearanceSlack_m <= above_m; };
+  auto found_so_far = [&] {
+    const double surface = open.empty() ? upper : std::min(upper, open.top().lower);
+    return DistanceBound{std::max(sphere_lower, surface) - kClearanceSlack_m, upper + kClearanceSlack_m, link,
+                         witness_link, witness_obstacle};
+  };
+  if (cannot_exceed()) return found_so_far();
   while (!open.empty() && evaluations + 4 <= budget && open.top().lower < upper - tolerance_m) {
     const Node n = open.top();
     open.pop();
@@ -819,6 +834,7 @@ DistanceBound CollisionWorld::link_clearance(const FigureState& state, int link,
     evaluate(ab, n.v[1], bc);
     evaluate(ca, bc, n.v[2]);
     evaluate(ab, bc, ca);
+    if (cannot_exceed()) return found_so_far();
   }
   const double surface_lower = open.empty() ? upper : std::min(upper, open.top().lower);
   // The separating face planes of nearby convex pieces bound it too, and settle what a large link's
@@ -1088,7 +1104,7 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
     if (spheres_clear) continue;
     if (link_env_separated(state, l, m, std::min(m, margins.vertical_m[l]))) continue;
     // Refine only as far as needed to decide "farther than m".
-    if (!refine || !(link_clearance(state, l, std::max(1e-4, 0.05 * m), 400).lower_m > m)) return false;
+    if (!refine || !(link_clearance_above(state, l, m, std::max(1e-4, 0.05 * m), 400).lower_m > m)) return false;
   }
   // Each pair link's bound centre, posed once: a link takes part in many pairs (Baxter: 561 pairs, 42 links).
   thread_local std::vector<Vec3> bound_centre_W;

@@ -175,6 +175,12 @@ class CollisionWorld {
   /// are spent; the width returned is the error bound of this answer. Collision: upper 0 and lower <= 0.
   DistanceBound link_clearance(const FigureState& state, int link, double tolerance_m = 5e-4,
                                int budget = 4000) const;
+  /// link_clearance, refined only as far as it takes to tell whether its lower bound exceeds `above_m`: it
+  /// stops once the upper bound shows it cannot (the bound returned then is the one found so far, its lower
+  /// end below above_m), and once the sphere cover shows it does. `(link_clearance(...).lower_m > above_m)`
+  /// and `(link_clearance_above(..., above_m).lower_m > above_m)` agree for every state.
+  DistanceBound link_clearance_above(const FigureState& state, int link, double above_m, double tolerance_m,
+                                     int budget) const;
   /// The distance between the query's environment links and the environment, as an interval holding the
   /// exact value (the smallest link_clearance; links that cannot be the nearest are not refined).
   /// With `nearest_link`, also the link with the smallest upper bound (-1 when none).

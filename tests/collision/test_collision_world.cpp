@@ -283,5 +283,36 @@ TEST(Clearance, IntervalHoldsTheExactDistanceForTheHumanInClutter) {
   expect_bounds_hold(*h.world, 200, 10);
 }
 
+TEST(Clearance, RefinedOnlyAsFarAsTheThresholdItTellsTheSameAsTheFullRefinement) {
+  // What the certificate asks (PathCertifier::segment, through clear_by): does a link's lower bound exceed
+  // its margin. Asked with thresholds around each link's clearance on random Baxter poses in a bookshelf.
+  const Problem p = test::baxter_problem(test::kMbmEasy, 12);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const Figure& f = world.figure();
+  Rng rng(31);
+  FigureState state;
+  int asked = 0, above = 0, below = 0;
+  for (int pose = 0; pose < 150; ++pose) {
+    forward_kinematics(f, f.random_configuration(rng), state);
+    for (int link : world.full_query().environment_links()) {
+      const DistanceBound full = world.link_clearance(state, link, 1e-4, 400);
+      if (!(full.upper_m < 0.1)) continue;  // far links settle before any refinement
+      for (double m : {0.25 * full.lower_m, 0.9 * full.lower_m, full.lower_m, 0.5 * (full.lower_m + full.upper_m),
+                       full.upper_m, 1.5 * full.upper_m, 1e-3, 0.02}) {
+        const double tolerance = std::max(1e-4, 0.05 * m);
+        const bool expected = world.link_clearance(state, link, tolerance, 400).lower_m > m;
+        const DistanceBound quick = world.link_clearance_above(state, link, m, tolerance, 400);
+        ASSERT_EQ(quick.lower_m > m, expected) << f.links()[link].name << " pose " << pose << " threshold " << m;
+        EXPECT_LE(quick.lower_m, quick.upper_m);
+        ++asked;
+        (expected ? above : below) += 1;
+      }
+    }
+  }
+  EXPECT_GT(above, 100);
+  EXPECT_GT(below, 100);
+  EXPECT_GT(asked, 1000);
+}
+
 }  // namespace
 }  // namespace anthroplan
