@@ -118,9 +118,15 @@ void neighbours(const CspaceGrid& grid, int64_t cell, int temporal, std::vector<
 /// returning no path, once every path is proven to cost more than that: each side's least f is a lower bound
 /// of every path not met yet (consistent heuristics), so a search whose least cost is within the bound runs
 /// exactly as without it and returns the same path.
+/// With `allowed_on_expansion`, a cell is asked whether it may be entered when it comes first in its side's
+/// open list (or when the two sides meet in it), not when it is reached: a cell the search reaches but never
+/// expands is never asked (the lazy search classifies about half the cells along a straight run: at
+/// clearance c a cell asks for the cells within c of it, and the reached neighbours of the path's cells lie one
+/// cell farther out). The path is a least-cost one all the same; which of several is found may differ.
 template <class Allowed, class StepCost>
 std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t goal, bool temporal, Allowed allowed,
-                                StepCost step_cost, double bound = std::numeric_limits<double>::infinity()) {
+                                StepCost step_cost, double bound = std::numeric_limits<double>::infinity(),
+                                bool allowed_on_expansion = false) {
   if (start == goal) return {start};
   constexpr double kInf = std::numeric_limits<double>::infinity();
   // A cell's cost from a side's end is kept as its bits xor those of +inf, so that the zero bits of a fresh
@@ -173,10 +179,11 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
   double best = kInf;
   int64_t meet = -1;
   std::vector<int64_t> nb;
-  auto top_f = [](Side& side) {  // least f among live entries (stale ones dropped)
+  auto may_enter = [&](int64_t m) { return m == start || m == goal || allowed(m); };
+  auto top_f = [&](Side& side) {  // least f among live entries (stale ones dropped, and those not allowed)
     while (!side.open.empty()) {
       const auto [f, neg_g, c] = side.open.top();
-      if (-neg_g <= side.g(c)) return f;
+      if (-neg_g <= side.g(c) && (!allowed_on_expansion || may_enter(c))) return f;
       side.open.pop();
     }
     return kInf;
@@ -193,13 +200,12 @@ std::vector<int64_t> cell_astar(const CspaceGrid& grid, int64_t start, int64_t g
     neighbours(grid, c, temporal ? side.direction : 0, nb);
     for (int64_t m : nb) {
       // The cell entered along the forward path: m going forward, c going backward.
-      const bool end = m == start || m == goal;
-      if (!end && !allowed(m)) continue;
+      if (!allowed_on_expansion && !may_enter(m)) continue;
       const double gm = gc + step_cost(side.direction > 0 ? m : c);
       if (gm >= side.g(m)) continue;
       side.set(m, gm, c);
       side.open.emplace(gm + h(side, m), -gm, m);
-      if (const double gr = other.g(m); gr < kInf && gm + gr < best) {
+      if (const double gr = other.g(m); gr < kInf && gm + gr < best && (!allowed_on_expansion || may_enter(m))) {
         best = gm + gr;
         meet = m;
       }
@@ -463,7 +469,7 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
     std::vector<int64_t>& cells = out.cells;
     if (cell_search) {
       cells = cell_astar(grid, s, g, temporal, [&](int64_t n) { return admissible(n); }, [](int64_t) { return 1.0; },
-                         bound);
+                         bound, true);
     } else {
       std::vector<char> ok(grid.cell_count());
       for (int64_t k = 0; k < grid.cell_count(); ++k) ok[k] = admissible(k);

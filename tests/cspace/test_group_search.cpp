@@ -191,6 +191,28 @@ TEST(GroupSearch, TheBoundedClearanceSearchChoosesAsTheSearchFromTheTopDownAndCl
   EXPECT_LT(2 * bounded.classified(), reference.classified()) << bounded.classified() << " against " << reference.classified();
 }
 
+TEST(GroupSearch, ALazySearchAsksOnlyTheCellsItExpands) {
+  // Open space, a straight run along axis 0 at clearance 2: the search at 1 and then at 2 ask, of each cell
+  // they expand on the line, the cells within 1 and 2 of it (tubes of 5 and 13 cells across). Asking the
+  // neighbours they reach instead asks tubes one cell wider (948 cells here, against 464).
+  CspaceGrid grid({{0, 1, 40}, {0, 1, 40}, {0, 1, 40}});
+  std::atomic<int> asked{0};
+  const CellTest open_space = [&](const std::vector<double>&) {
+    ++asked;
+    return false;
+  };
+  GroupSearchSettings s;
+  s.search = GroupSearchSettings::Search::cells;
+  s.evaluation = GroupSearchSettings::Evaluation::lazy;
+  s.clearance_cells = 2;
+  const GroupSearchResult r = search_group(grid, grid.centre(grid.index({0, 20, 20})), grid.centre(grid.index({39, 20, 20})), open_space, s);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.clearance_cells_used, 2);
+  EXPECT_EQ(r.path.size(), 2u);  // a straight run: its ends
+  EXPECT_EQ(asked.load(), grid.classified());
+  EXPECT_LE(grid.classified(), 40 * 13) << "of " << grid.cell_count();
+}
+
 TEST(GroupSearch, NoGapMeansNoPathWithAReason) {
   CspaceGrid grid = grid2(30);
   const GroupSearchResult r = search_group(grid, {0.1, 0.1}, {0.9, 0.1}, wall_with_gap(2, 3), {});
