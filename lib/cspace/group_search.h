@@ -23,7 +23,8 @@ struct GroupSearchSettings {
   /// Temporal parameter: axis 0 (the parameter t) never decreases along the path. Nontemporal by default.
   bool temporal = false;
   enum class Search { regions, cells } search = Search::regions;
-  /// eager: classify every cell first (the paper's full slices); lazy: only the cells the search reaches
+  /// eager: classify every cell first (the paper's full slices); lazy: only the cells the search expands (and,
+  /// at clearance c, those within c of them)
   /// (cell search only; region search always classifies every cell). Both give the same path.
   enum class Evaluation { eager, lazy } evaluation = Evaluation::eager;
   int threads = 0;  ///< for eager classification; 0: all cores
