@@ -562,8 +562,9 @@ GroupSearchResult search_group(CspaceGrid& grid, const std::vector<double>& star
       if (c == 1 && lower.cells.empty()) break;
       // Kept when at.size() <= lower.size() * detour: a path of at most that many cells, one step fewer.
       AtClearance bounded;
-      AtClearance& at = lower.cells.empty() || searched[c] ? exact_at(c)
-                        : (bounded = search_at(c, static_cast<double>(lower.cells.size()) * detour - 1), bounded);
+      const bool unbounded = lower.cells.empty() || searched[c];
+      if (!unbounded) bounded = search_at(c, static_cast<double>(lower.cells.size()) * detour - 1);
+      AtClearance& at = unbounded ? exact_at(c) : bounded;
       if (!at.cells.empty() && (lower.cells.empty() || static_cast<double>(lower.cells.size()) * detour >=
                                                           static_cast<double>(at.cells.size())))
         return found_at(at, c);
