@@ -4,6 +4,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -66,9 +67,29 @@ void check_attributes(const std::string& path, const TiXmlElement* e, const std:
 /// overflow the stack before it could be rejected (URDFs and SRDFs nest a few levels).
 constexpr int kMaxXmlDepth = 64;
 
-/// Throws when the XML text nests elements deeper than kMaxXmlDepth (comments, CDATA, declarations and
-/// processing instructions skipped; quoted attribute values may hold '>').
-void check_xml_depth(const std::string& path, const std::string& text) {
+/// The entity at text[i] ('&'): one XML defines (the five named ones, or a character reference), else an
+/// InputError at `line`. TinyXML reads an undefined one as plain text.
+void check_entity(const std::string& path, const std::string& text, size_t i, int line) {
+  const size_t end = text.find(';', i);
+  const std::string name = end == std::string::npos || end - i > 12 ? "" : text.substr(i + 1, end - i - 1);
+  auto all_of = [&](size_t from, auto is) {
+    return name.size() > from && std::all_of(name.begin() + static_cast<std::ptrdiff_t>(from), name.end(), is);
+  };
+  const bool known = name == "amp" || name == "lt" || name == "gt" || name == "quot" || name == "apos" ||
+                     (name.size() > 1 && name[0] == '#' && name[1] != 'x' && all_of(1, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) ||
+                     (name.size() > 2 && name[0] == '#' && name[1] == 'x' && all_of(2, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }));
+  if (known) return;
+  if (name.empty())
+    throw InputError(path, line, "a '&' that starts no entity: write '&amp;' for the character itself");
+  throw InputError(path, line, "undefined entity '&" + name + ";': XML knows &amp; &lt; &gt; &quot; &apos; and &#...; "
+                               "(write '&amp;' for the character '&')");
+}
+
+/// What TinyXML lets pass in the text of an XML file, checked before it parses it: elements nested deeper than
+/// kMaxXmlDepth (its recursion), entities XML does not define (read as text), and attributes with no space
+/// between them (`name="a"type="b"`, read as two). Each an InputError with its line. Comments, CDATA,
+/// declarations and processing instructions are skipped; quoted attribute values may hold '>'.
+void check_xml_text(const std::string& path, const std::string& text) {
   int depth = 0, line = 1;
   auto skip_to = [&](size_t& i, const char* end) {
     const size_t j = text.find(end, i);
@@ -78,6 +99,7 @@ void check_xml_depth(const std::string& path, const std::string& text) {
   };
   for (size_t i = 0; i < text.size();) {
     if (text[i] == '\n') ++line;
+    if (text[i] == '&') check_entity(path, text, i, line);
     if (text[i] != '<') {
       ++i;
       continue;
@@ -90,12 +112,20 @@ void check_xml_depth(const std::string& path, const std::string& text) {
       --depth;
       skip_to(i, ">");
     } else {
-      // A start tag: up to its '>' outside quotes; "/>" closes it at once.
+      // A start tag: up to its '>' outside quotes; "/>" closes it at once. After an attribute's value, a
+      // space, '/' or '>'.
       size_t j = i + 1;
       char quote = 0;
       for (; j < text.size() && (quote || text[j] != '>'); ++j) {
         if (text[j] == '\n') ++line;
-        if (quote ? text[j] == quote : (text[j] == '"' || text[j] == '\'')) quote = quote ? 0 : text[j];
+        if (quote && text[j] == '&') check_entity(path, text, j, line);
+        if (quote ? text[j] == quote : (text[j] == '"' || text[j] == '\'')) {
+          if (quote && j + 1 < text.size() && !std::isspace(static_cast<unsigned char>(text[j + 1])) &&
+              text[j + 1] != '/' && text[j + 1] != '>')
+            throw InputError(path, line, "no space after an attribute's value, before '" + text.substr(j + 1, 1) +
+                                         "': attributes are separated by spaces");
+          quote = quote ? 0 : text[j];
+        }
       }
       if (!(j > i + 1 && j < text.size() && text[j - 1] == '/') && ++depth > kMaxXmlDepth)
         throw InputError(path, line, "XML elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
@@ -170,7 +200,7 @@ const TiXmlElement* load_robot_xml(const std::string& path, TiXmlDocument& doc) 
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   reject_nul_bytes(path, text, "XML text");
   if (text.find('<') == std::string::npos) throw InputError(path, 1, "not XML (no element): expected a <robot> document");
-  check_xml_depth(path, text);
+  check_xml_text(path, text);
   doc.Parse(text.c_str());
   if (doc.Error())
     throw InputError(path, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc());
