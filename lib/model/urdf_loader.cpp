@@ -72,12 +72,17 @@ constexpr int kMaxXmlDepth = 64;
 void check_entity(const std::string& path, const std::string& text, size_t i, int line) {
   const size_t end = text.find(';', i);
   const std::string name = end == std::string::npos || end - i > 12 ? "" : text.substr(i + 1, end - i - 1);
-  auto all_of = [&](size_t from, auto is) {
-    return name.size() > from && std::all_of(name.begin() + static_cast<std::ptrdiff_t>(from), name.end(), is);
+  // Digits (decimal, or hexadecimal after "#x") from name[from] on, at least one.
+  auto digits_from = [&](size_t from, bool hex) {
+    return name.size() > from && std::all_of(name.begin() + static_cast<std::ptrdiff_t>(from), name.end(), [hex](char c) {
+             const auto u = static_cast<unsigned char>(c);
+             return (hex ? std::isxdigit(u) : std::isdigit(u)) != 0;
+           });
   };
+  const bool reference = !name.empty() && name[0] == '#';
+  const bool hex = reference && name.size() > 1 && name[1] == 'x';
   const bool known = name == "amp" || name == "lt" || name == "gt" || name == "quot" || name == "apos" ||
-                     (name.size() > 1 && name[0] == '#' && name[1] != 'x' && all_of(1, [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) ||
-                     (name.size() > 2 && name[0] == '#' && name[1] == 'x' && all_of(2, [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }));
+                     (reference && digits_from(hex ? 2 : 1, hex));
   if (known) return;
   if (name.empty())
     throw InputError(path, line, "a '&' that starts no entity: write '&amp;' for the character itself");
