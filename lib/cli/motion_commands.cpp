@@ -105,6 +105,18 @@ bool has_motion(const RecordedPlan& plan) {
   return true;
 }
 
+/// Render and export show a motion as recorded; one the figure cannot make (points beyond its joint limits, by
+/// more than verify's tolerance) is said on stderr, once.
+void warn_outside_limits(const Loaded& loaded) {
+  const Figure& figure = *loaded.problem.figure;
+  const LimitViolations v = limit_violations(figure, loaded.trajectory, ReplaySettings{}.tolerance);
+  if (v.points_outside == 0) return;
+  std::cerr << "warning: " << loaded.plan.path << ": " << v.points_outside << " of " << loaded.trajectory.size()
+            << " trajectory points lie outside the joint limits (the first, point " << v.first_point << ": "
+            << figure.dof_names()[v.first_dof] << " by " << v.first_excess << "); shown as recorded ('anthroplan "
+            << "verify' checks a record)\n";
+}
+
 std::string value(const std::vector<std::string>& args, size_t& i) {
   if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " expects a value");
   return args[++i];
@@ -133,6 +145,7 @@ int render_command(const std::vector<std::string>& args) {
     refuse_input_as_output(out, loaded.problem, {loaded.plan.path});
     if (settings.at != -1.0 && (settings.at < 0.0 || settings.at > 1.0))
       throw std::invalid_argument("--at expects a number in [0, 1]");
+    warn_outside_limits(loaded);
     const Image image = render_motion(loaded.problem, loaded.trajectory, settings);
     write_png(image, out);
     return 0;
@@ -149,6 +162,7 @@ int export_command(const std::vector<std::string>& args) {
     }, has_motion);
     if (out.empty()) throw std::invalid_argument("--gltf OUT.glb is required");
     refuse_input_as_output(out, loaded.problem, {loaded.plan.path});
+    warn_outside_limits(loaded);
     const GltfSummary s = export_gltf(loaded.problem, loaded.trajectory, out);
     std::cout << out << ": " << s.link_nodes << " link nodes, " << s.obstacle_nodes << " obstacle nodes, "
               << s.keyframes << " keyframes over " << s.duration_s << " s\n";

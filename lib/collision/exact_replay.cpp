@@ -41,21 +41,11 @@ ReplayReport replay_exactly(const CollisionWorld& world, const Eigen::VectorXd& 
   report.start_error = (trajectory.front() - start).cwiseAbs().maxCoeff();
   report.goal_error = (trajectory.back() - goal).cwiseAbs().maxCoeff();
   report.length = path_length(trajectory);
-  for (size_t k = 0; k < trajectory.size(); ++k) {
-    bool outside = false;
-    for (Eigen::Index d = 0; d < dofs; ++d) {
-      const double q = trajectory[k][d];
-      const double excess = std::max(figure.lower(static_cast<int>(d)) - q, q - figure.upper(static_cast<int>(d)));
-      if (excess <= settings.tolerance) continue;
-      if (!outside && report.limit_point < 0) {
-        report.limit_point = static_cast<int>(k);
-        report.limit_dof = static_cast<int>(d);
-        report.limit_excess = excess;
-      }
-      outside = true;
-    }
-    report.points_outside_limits += outside;
-  }
+  const LimitViolations limits = limit_violations(figure, trajectory, settings.tolerance);
+  report.points_outside_limits = limits.points_outside;
+  report.limit_point = limits.first_point;
+  report.limit_dof = limits.first_dof;
+  report.limit_excess = limits.first_excess;
 
   // Segment k checks the configurations at fractions j / n of it, j = 1..n (segment 0 also j = 0: the first
   // point); a trajectory of one point is that point alone.

@@ -101,4 +101,23 @@ bool Figure::within_limits(const Eigen::VectorXd& q, double tol) const {
   return true;
 }
 
+LimitViolations limit_violations(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory, double tolerance) {
+  LimitViolations out;
+  for (size_t k = 0; k < trajectory.size(); ++k) {
+    const Eigen::VectorXd& q = trajectory[k];
+    for (int d = 0; d < figure.dof_count() && d < q.size(); ++d) {
+      const double excess = std::max(figure.lower(d) - q[d], q[d] - figure.upper(d));
+      if (excess <= tolerance) continue;
+      if (out.first_point < 0) {
+        out.first_point = static_cast<int>(k);
+        out.first_dof = d;
+        out.first_excess = excess;
+      }
+      ++out.points_outside;
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace anthroplan

@@ -113,4 +113,13 @@ class Figure {
   int srdf_disabled_count_ = 0;
 };
 
+/// Where a trajectory (points in the figure's DOF order) leaves the joint limits by more than `tolerance` (rad,
+/// m for translations): how many points do, and the first of them, its first such DOF and by how much.
+struct LimitViolations {
+  size_t points_outside = 0;
+  int first_point = -1, first_dof = -1;
+  double first_excess = 0.0;
+};
+LimitViolations limit_violations(const Figure& figure, const std::vector<Eigen::VectorXd>& trajectory, double tolerance);
+
 }  // namespace anthroplan

@@ -320,6 +320,20 @@ TEST(VerifyCommand, ConfirmsAPlannedRecordAndRefutesOneCutThroughTheShelf) {
   EXPECT_EQ(far.exit_code, 1) << far.err;
   EXPECT_NE(far.out.find("NOT within the joint limits"), std::string::npos) << far.out;
   EXPECT_NE(far.out.find("collisions not replayed"), std::string::npos) << far.out;
+  // Render and export show such a motion as recorded, and say that it leaves the limits (base_x 0.8 m, beyond
+  // 0.3 m).
+  const std::string outside = write("outside.json", record.substr(0, second) + "0.8" + record.substr(record.find(',', second)));
+  for (const std::string& command : {"render " + outside + " -o " + dir.path() + "/outside.png --frames 2 --size 64x48",
+                                     "export " + outside + " --gltf " + dir.path() + "/outside.glb"}) {
+    const CommandRun shown = run_anthroplan(command + " problems/human_clutter.yaml", test::kData);
+    EXPECT_EQ(shown.exit_code, 0) << command << "\n" << shown.err;
+    EXPECT_NE(shown.err.find("1 of "), std::string::npos) << shown.err;
+    EXPECT_NE(shown.err.find("trajectory points lie outside the joint limits (the first, point 1: base_x by 0.5"),
+              std::string::npos) << shown.err;
+  }
+  const CommandRun within = run_anthroplan("export " + record_path + " --gltf " + dir.path() + "/within.glb", test::kData);
+  EXPECT_EQ(within.exit_code, 0) << within.err;
+  EXPECT_EQ(within.err.find("outside the joint limits"), std::string::npos) << within.err;
 }
 
 }  // namespace
