@@ -259,41 +259,60 @@ std::vector<Eigen::VectorXd> resample_path(const std::vector<Eigen::VectorXd>& p
 
 namespace {
 
-/// Calls visit(bounds) with the links' clearance lower bounds (CollisionWorld::link_clearance_lower_bounds,
-/// cutoff keep_m) at each point p[i] .. p[j - 1], in order, until it returns false; returns whether it never did.
-template <class Visit>
-bool each_point_bounds(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
-                       double keep_m, Visit visit) {
-  const CollisionWorld& world = certifier.world();
-  thread_local FigureState state;
-  thread_local std::vector<DistanceBound> bounds;
+/// Per point of a path, each of the certifier's environment links' clearance lower bound
+/// (CollisionWorld::link_clearance_lower_bounds) capped at keep_m, computed when first asked for. The caller
+/// mirrors its edits of the path (points erased, points replaced), so that the bounds stay those of its points.
+class PointClearances {
+ public:
+  PointClearances(const PathCertifier& certifier, size_t points, double keep_m)
+      : certifier_(certifier), keep_m_(keep_m), at_(points) {}
+
+  /// Per link, the least bound over p[i] .. p[j - 1], with p the path this mirrors.
+  void least(const std::vector<Eigen::VectorXd>& p, int i, int j, std::vector<double>& out) {
+    out.assign(certifier_.query().environment_links().size(), keep_m_);
+    for (int k = i; k < j; ++k) {
+      const std::vector<double>& b = at(p, k);
+      for (size_t l = 0; l < out.size(); ++l) out[l] = std::min(out[l], b[l]);
+    }
+  }
+  /// The bounds of point k of p (computed now when they were not yet).
+  const std::vector<double>& at(const std::vector<Eigen::VectorXd>& p, int k) {
+    if (at_[k].empty()) bounds(p[k], certifier_.query(), at_[k]);
+    return at_[k];
+  }
+  /// Bounds of q for the links of `query` (a subset of the certifier's), in its order.
+  void bounds(const Eigen::VectorXd& q, const CollisionQuery& query, std::vector<double>& out) const {
+    thread_local FigureState state;
+    thread_local std::vector<DistanceBound> b;
+    forward_kinematics(certifier_.world().figure(), q, state);
+    certifier_.world().link_clearance_lower_bounds(state, query, keep_m_, b);
+    out.resize(b.size());
+    for (size_t l = 0; l < b.size(); ++l) out[l] = std::min(keep_m_, b[l].lower_m);
+  }
+  void erase(int first, int last) { at_.erase(at_.begin() + first, at_.begin() + last); }
+  std::vector<double>& operator[](int k) { return at_[k]; }
+
+ private:
+  const PathCertifier& certifier_;
+  double keep_m_;
+  std::vector<std::vector<double>> at_;
+};
+
+/// At every point q of `points` from index i to j - 1, each link's bound (PointClearances::bounds, for the links
+/// of `query`, the certifier's link query.environment_links()[l] at index slot[l] of `before`) is at least its
+/// value in `before` less 1e-9; stops at the first point where one is not. With `found`, the bounds of each
+/// point are left there (as many as were computed).
+bool keeps_clearance(const PointClearances& clearances, const std::vector<Eigen::VectorXd>& points, int i, int j,
+                     const CollisionQuery& query, const std::vector<int>& slot, const std::vector<double>& before,
+                     std::vector<std::vector<double>>* found = nullptr) {
+  std::vector<double> b;
   for (int k = i; k < j; ++k) {
-    forward_kinematics(world.figure(), p[k], state);
-    world.link_clearance_lower_bounds(state, certifier.query(), keep_m, bounds);
-    if (!visit(bounds)) return false;
+    clearances.bounds(points[k], query, b);
+    for (size_t l = 0; l < b.size(); ++l)
+      if (b[l] < before[slot[l]] - 1e-9) return false;
+    if (found) found->push_back(b);
   }
   return true;
-}
-
-/// Per link of the certifier's query, the least of keep_m and its clearance lower bound over p[i] .. p[j - 1].
-void least_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
-                     double keep_m, std::vector<double>& least) {
-  least.assign(certifier.query().environment_links().size(), keep_m);
-  each_point_bounds(certifier, p, i, j, keep_m, [&](const std::vector<DistanceBound>& bounds) {
-    for (size_t l = 0; l < least.size(); ++l) least[l] = std::min(least[l], bounds[l].lower_m);
-    return true;
-  });
-}
-
-/// At every point p[i] .. p[j - 1], every link's clearance lower bound (capped at keep_m) is at least
-/// before[l] (less 1e-9); stops at the first point where one is not.
-bool keeps_clearance(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& p, int i, int j,
-                     double keep_m, const std::vector<double>& before) {
-  return each_point_bounds(certifier, p, i, j, keep_m, [&](const std::vector<DistanceBound>& bounds) {
-    for (size_t l = 0; l < before.size(); ++l)
-      if (std::min(keep_m, bounds[l].lower_m) < before[l] - 1e-9) return false;
-    return true;
-  });
 }
 
 }  // namespace
@@ -302,6 +321,9 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
                   double keep_m) {
   int taken = 0;
   std::vector<double> old_least;
+  PointClearances clearances(certifier, path.size(), keep_m);
+  std::vector<int> every_slot(certifier.query().environment_links().size());
+  for (size_t l = 0; l < every_slot.size(); ++l) every_slot[l] = static_cast<int>(l);
   // A segment's verdict depends on its two ends alone: each point keeps its number while it stays on the path,
   // and a pair of points drawn again is not checked again (the tries, and so the result, stay the same).
   std::vector<uint32_t> id(path.size());
@@ -318,11 +340,14 @@ int shortcut_path(const PathCertifier& certifier, std::vector<Eigen::VectorXd>& 
                                                       : segment_verdict.emplace(key, certifier.segment_free(path[i], path[j])).first->second;
     if (!free) continue;
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
-      least_clearance(certifier, path, i + 1, j, keep_m, old_least);
+      clearances.least(path, i + 1, j, old_least);
       const std::vector<Eigen::VectorXd> along = resample_path({path[i], path[j]}, kShortcutClearanceStep, true);
-      if (!keeps_clearance(certifier, along, 1, static_cast<int>(along.size()) - 1, keep_m, old_least)) continue;
+      if (!keeps_clearance(clearances, along, 1, static_cast<int>(along.size()) - 1, certifier.query(), every_slot,
+                           old_least))
+        continue;
     }
     path.erase(path.begin() + i + 1, path.begin() + j);
+    clearances.erase(i + 1, j);
     id.erase(id.begin() + i + 1, id.begin() + j);
     ++taken;
   }
@@ -336,6 +361,13 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
   const int dofs = static_cast<int>(path.front().size());
   std::vector<double> old_least;
   std::vector<Eigen::VectorXd> trial;
+  PointClearances clearances(certifier, path.size(), keep_m);
+  std::vector<std::vector<double>> trial_bounds;
+  // The position of each link in the certifier's query, and per joint those of the links it moves.
+  std::vector<int> slot_of(certifier.world().figure().links().size(), -1);
+  for (size_t l = 0; l < certifier.query().environment_links().size(); ++l)
+    slot_of[certifier.query().environment_links()[l]] = static_cast<int>(l);
+  std::vector<std::vector<int>> moved_slots(dofs);
   // Per joint, the certifier's links it moves and the pairs it moves relative to each other (built when first
   // drawn). A trial changes only joint d, so a pair whose relative pose d does not change (d above their
   // common ancestor: the base joints, for every pair) moves along the trial's segments exactly as along the
@@ -351,6 +383,7 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
       for (const auto& [a, b] : certifier.query().self_pairs())
         if (by_d.pair_m(a, b) > 0) pairs.emplace_back(a, b);
       moved_by[d] = std::make_unique<CollisionQuery>(certifier.world().make_query(std::move(links), std::move(pairs)));
+      for (int l : moved_by[d]->environment_links()) moved_slots[d].push_back(slot_of[l]);
     }
     return *moved_by[d];
   };
@@ -379,16 +412,24 @@ int partial_shortcut_path(const PathCertifier& certifier, std::vector<Eigen::Vec
     }
     if (new_length >= old_length - 1e-9) continue;
     // Both must hold; the clearance at the trial's points is the cheaper to refute, so it goes first.
+    const CollisionQuery& changed = moved_query(d);
     if (keep_m > 0) {  // no link comes closer than keep_m where it was not already
-      least_clearance(certifier, path, i + 1, j, keep_m, old_least);
-      if (!keeps_clearance(certifier, trial, 1, j - i, keep_m, old_least)) continue;
+      // Only the links d moves: the others are where they were at the same points, whose bounds the old least
+      // includes.
+      clearances.least(path, i + 1, j, old_least);
+      trial_bounds.clear();
+      if (!keeps_clearance(clearances, trial, 1, j - i, changed, moved_slots[d], old_least, &trial_bounds)) continue;
     }
     bool free = true;
-    const CollisionQuery& changed = moved_query(d);
     for (int k = 1; k < static_cast<int>(trial.size()) && free; ++k)
       free = certifier.segment_free(trial[k - 1], trial[k], &changed);
     if (!free) continue;
     std::copy(trial.begin(), trial.end(), path.begin() + i);
+    if (keep_m > 0)
+      for (int k = 1; k < j - i; ++k) {
+        std::vector<double>& b = clearances[i + k];
+        for (size_t l = 0; l < moved_slots[d].size(); ++l) b[moved_slots[d][l]] = trial_bounds[k - 1][l];
+      }
     ++taken;
   }
   return taken;

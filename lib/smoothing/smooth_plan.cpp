@@ -23,7 +23,8 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
     return;
   }
   const auto tc = std::chrono::steady_clock::now();
-  const TrajectoryCertificate c = certify_trajectory(certifier, s.trajectory);
+  // The smoother's own certificate where it has one (it checked every segment of the path it resampled).
+  const TrajectoryCertificate c = s.certificate ? *s.certificate : certify_trajectory(certifier, s.trajectory);
   const double certify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
   r.time_certify_s += certify_s;
   // The whole time counts the smoothing and its certificate, whether the smoothed path is kept or not; measuring

@@ -249,8 +249,18 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   const auto t0 = std::chrono::steady_clock::now();
   SmoothingResult out;
   out.trajectory = trajectory;
-  auto finish = [&](Path p) {
+  // With the certificates of p's segments (all free), the output's certificate, where each is continuous: a
+  // segment proven so is free at each of its configurations, and the output's segments lie on p's.
+  auto finish = [&](Path p, const std::vector<SegmentCertificate>& proven = {}) {
     out.trajectory = resample_path(p, s.max_point_step);
+    bool continuous = p.size() >= 2 && proven.size() + 1 == p.size();
+    for (const SegmentCertificate& c : proven) continuous = continuous && c.free && c.continuous;
+    if (continuous) {
+      TrajectoryCertificate c;
+      c.certified = c.continuous = true;
+      c.segments.assign(out.trajectory.size() - 1, SegmentCertificate{});
+      out.certificate = std::move(c);
+    }
     out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   };
@@ -356,6 +366,19 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     return v;
   };
   const double first_start_objective = objective_of(wp, wp.P);
+  // Whether the figure meets itself at a waypoint or segment midpoint of v. The optimizer sees the
+  // environment alone: a straight start whose penalty phase ends so (the bomb robot's gripper through its
+  // torso or tracks) stays so, and its segments then fail the certificate.
+  const CollisionQuery self_only = certifier.world().make_query({}, certifier.query().self_pairs());
+  auto self_collides = [&](const Path& v) {
+    FigureState state;
+    for (size_t k = 0; k + 1 < v.size(); ++k)
+      for (const Eigen::VectorXd& q : {v[k + 1], Eigen::VectorXd(0.5 * (v[k] + v[k + 1]))}) {
+        forward_kinematics(figure, q, state);
+        if (certifier.world().in_collision(state, self_only)) return true;
+      }
+    return false;
+  };
   parallel_for(2, [&](size_t which) {
     if (which == 0) {
       out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
@@ -391,7 +414,8 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       return;
     }
     if (largest_shortfall(straight, straight_best) > kStraightGiveUp_m ||
-        objective_of(straight, straight_path(straight_best)) >= kStraightObjectiveRatio * first_start_objective) {
+        objective_of(straight, straight_path(straight_best)) >= kStraightObjectiveRatio * first_start_objective ||
+        self_collides(straight_path(straight_best))) {
       straight_result = "failure";
       return;
     }
@@ -407,6 +431,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   Path w(m);
   for (int k = 0; k < m; ++k) w[k] = wp.waypoint(best.data(), k);
   std::vector<char> reverted(m, 0), segment_ok(m - 1, 0);
+  std::vector<SegmentCertificate> proven(m - 1);  // of the segments that passed, where segment() ran
   reverted.front() = reverted.back() = 1;
   for (bool changed = true; changed;) {
     changed = false;
@@ -414,7 +439,13 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       if (segment_ok[k]) continue;
       const Eigen::VectorXd& a = reverted[k] ? wp.P[k] : w[k];
       const Eigen::VectorXd& b = reverted[k + 1] ? wp.P[k + 1] : w[k + 1];
-      if ((reverted[k] && reverted[k + 1]) || certifier.segment(a, b).free) {
+      if (reverted[k] && reverted[k + 1]) {  // the shortcut path's segment: its certificate comes below
+        segment_ok[k] = 1;
+        proven[k].free = false;
+        continue;
+      }
+      proven[k] = certifier.segment(a, b);
+      if (proven[k].free) {
         segment_ok[k] = 1;
         continue;
       }
@@ -431,6 +462,13 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   Path result(m);
   for (int k = 0; k < m; ++k) result[k] = reverted[k] ? wp.P[k] : w[k];
+  // The shortcut path's segments were checked by segment_free, which proves nothing: certified here (while
+  // every segment so far is proven continuous; else the caller certifies the whole).
+  bool all_continuous = true;
+  for (int k = 0; k + 1 < m && all_continuous; ++k) {
+    if (!proven[k].free) proven[k] = certifier.segment(result[k], result[k + 1]);
+    all_continuous = proven[k].free && proven[k].continuous;
+  }
 
   // The straight start's waypoints, taken only when the optimizer ended where every constraint holds, at a
   // lower objective than the first start's path (both on as many waypoints), and every segment certifies
@@ -439,15 +477,19 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     const Path v = straight_path(straight_best);
     bool ok = largest_shortfall(straight, straight_best) <= kConstraintTolerance;
     ok = ok && objective_of(straight, v) < objective_of(wp, result);
-    for (int k = 0; ok && k + 1 < m; ++k) ok = certifier.segment(v[k], v[k + 1]).free;
+    std::vector<SegmentCertificate> straight_proven;
+    for (int k = 0; ok && k + 1 < m; ++k) {
+      straight_proven.push_back(certifier.segment(v[k], v[k + 1]));
+      ok = straight_proven.back().free;
+    }
     if (ok) {
       out.straight_start = true;
       out.nlopt_result = straight_result;
       out.reverted_segments = 0;
-      return finish(v);
+      return finish(v, straight_proven);
     }
   }
-  return finish(result);
+  return finish(result, all_continuous ? proven : std::vector<SegmentCertificate>{});
 }
 
 }  // namespace anthroplan

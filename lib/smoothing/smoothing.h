@@ -4,6 +4,7 @@
 /// re-certification, where a segment that fails goes back to its unsmoothed form. Every trajectory it returns
 /// is certified by the PathCertifier it is given and lies within the joint limits. Deterministic for a seed.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct SmoothingResult {
   /// The path came from the optimizer's straight start (the straight motion from the first point to the last,
   /// pushed out of the obstacles) rather than from the shortcut path's waypoints.
   bool straight_start = false;
+  /// The certificate of `trajectory` (certify_trajectory's, with every segment proven by the motion bound),
+  /// where the smoother's own checks proved it so: its points are those of a path whose every segment it
+  /// certified, resampled along the same segments. Absent otherwise: the caller certifies.
+  std::optional<TrajectoryCertificate> certificate;
   double time_s = 0.0;
 };
 

@@ -219,6 +219,27 @@ TEST(Smoothing, IsCertifiedWithinLimitsDeterministicAndBetterOnEveryShippedPlan)
   EXPECT_GE(problems, 8);
 }
 
+TEST(Smoothing, ItsOwnCertificateIsOneThatTheWholeCertificateConfirms) {
+  // The smoother certifies each segment of the path it resamples; where it says the resampled trajectory is
+  // proven continuously, certify_trajectory on that trajectory must find it free as well.
+  int own = 0;
+  for (const auto& path : test::shipped_problems()) {
+    const std::string name = path.stem().string();
+    SCOPED_TRACE(name);
+    Planned p(name);
+    ASSERT_EQ(p.result.status, "solved");
+    const PathCertifier certifier(*p.world, p.world->full_query(), 0.01);
+    const SmoothingResult s = smooth_trajectory(certifier, p.result.trajectory, SmoothingSettings{});
+    if (!s.certificate) continue;
+    ++own;
+    EXPECT_TRUE(s.certificate->certified);
+    EXPECT_TRUE(s.certificate->continuous);
+    ASSERT_EQ(s.certificate->segments.size() + 1, s.trajectory.size());
+    const TrajectoryCertificate whole = certify_trajectory(certifier, s.trajectory);
+    EXPECT_TRUE(whole.certified) << whole.contact;
+  }
+  EXPECT_GE(own, 6);  // every shipped plan but the straight one smooths to a continuously proven path
+}
 
 TEST(Smoothing, AnOptimizedSegmentThatOnlyTheFullCertificateRefutesGoesBackAndTheRestIsKept) {
   // MotionBenchMaker bookshelf easy 0004, lazy cells, seed 8: two optimized segments bring the grippers'
