@@ -92,6 +92,20 @@ def base_path_length_m(record):
     return sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(pts, pts[1:]))
 
 
+# Each ablation's setting labels (experiments/ablations/*/NAME.yaml) in the order its tables and figures show
+# them; the first is its baseline where paper_numbers.py compares against one.
+SETTING_ORDERS = {
+    "grouping": ("1", "2", "3"),
+    "clearance": ("0", "1", "2", "3", "4"),
+    "smoothing": ("none", "shortcut", "nlopt", "ompl", "ompl-safety"),
+    "parameter": ("nontemporal", "temporal"),
+    "linkage": ("own_links", "full_torso", "upright_thickness", "minimum_dimension"),
+    "resolution": ("16", "24", "32", "48", "64"),
+    "search": ("regions-eager", "cells-eager", "cells-lazy"),
+    "branch_order": ("right-left-head", "left-right-head", "head-right-left"),
+}
+
+
 def by_setting(records, order=()):
     """{setting label: [record]} with the labels in `order` first (those present), then the others sorted."""
     groups = collections.defaultdict(list)

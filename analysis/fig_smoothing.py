@@ -7,7 +7,7 @@ Usage: fig_smoothing.py RECORDS.jsonl -o STEM.pdf   (writes STEM.pdf and STEM.pn
 """
 import sys
 
-from ablation_common import mm, box_figure, figure_main_args, get, load_or_exit, provenance, save_figure
+from ablation_common import SETTING_ORDERS, mm, box_figure, figure_main_args, get, load_or_exit, provenance, save_figure
 
 
 def main(argv=None):
@@ -17,7 +17,7 @@ def main(argv=None):
               ("smoothness", lambda r: get(r, "metrics.smoothness"), True),
               ("min clearance (mm)", lambda r: mm(get(r, "metrics.min_clearance_m")), False),
               ("smoothing time (s)", lambda r: get(r, "times_s.smoothing"), False)]
-    fig = box_figure(records, lambda r: r["run"]["setting"], ("none", "shortcut", "nlopt", "ompl"), panels,
+    fig = box_figure(records, lambda r: r["run"]["setting"], SETTING_ORDERS["smoothing"], panels,
                      "Smoothing: path quality and time (solved runs)",
                      provenance(records, a.records, "fig_smoothing.py"))
     save_figure(fig, a.output)

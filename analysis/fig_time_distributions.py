@@ -10,14 +10,10 @@ import math
 import os
 import sys
 
-from ablation_common import (add_provenance, box_with_points, figure_main_args, load_or_exit, log_axis, provenance,
+from ablation_common import (SETTING_ORDERS, add_provenance, box_with_points, figure_main_args, load_or_exit, log_axis, provenance,
                              pyplot, save_figure, succeeded, time_to_solution)
 
-ORDERS = {"grouping": ("1", "2", "3"), "clearance": ("0", "1", "2", "3", "4"),
-          "smoothing": ("none", "shortcut", "nlopt", "ompl"), "parameter": ("nontemporal", "temporal"),
-          "linkage": ("own_links", "full_torso", "upright_thickness", "minimum_dimension"),
-          "resolution": ("16", "24", "32", "48", "64"), "search": ("regions-eager", "cells-eager", "cells-lazy"),
-          "branch_order": ("right-left-head", "left-right-head", "head-right-left")}
+ORDERS = SETTING_ORDERS
 
 
 def main(argv=None):

@@ -31,14 +31,14 @@ import ablation_common as ac
 import table_baselines_by_problem
 
 ABLATIONS = [  # (folder, macro stem, baseline label, setting order)
-    ("grouping", "Grouping", "2", ("1", "2", "3")),
-    ("clearance", "Clearance", "2", ("0", "1", "2", "3", "4")),
-    ("smoothing", "Smoothing", "none", ("none", "shortcut", "nlopt", "ompl")),
-    ("parameter", "Parameter", "nontemporal", ("nontemporal", "temporal")),
-    ("linkage", "Linkage", "own_links", ("own_links", "full_torso", "upright_thickness", "minimum_dimension")),
-    ("resolution", "Resolution", "32", ("16", "24", "32", "48", "64")),
-    ("search", "Search", "regions-eager", ("regions-eager", "cells-eager", "cells-lazy")),
-    ("branch_order", "BranchOrder", "right-left-head", ("right-left-head", "left-right-head", "head-right-left")),
+    ("grouping", "Grouping", "2", ac.SETTING_ORDERS["grouping"]),
+    ("clearance", "Clearance", "2", ac.SETTING_ORDERS["clearance"]),
+    ("smoothing", "Smoothing", "none", ac.SETTING_ORDERS["smoothing"]),
+    ("parameter", "Parameter", "nontemporal", ac.SETTING_ORDERS["parameter"]),
+    ("linkage", "Linkage", "own_links", ac.SETTING_ORDERS["linkage"]),
+    ("resolution", "Resolution", "32", ac.SETTING_ORDERS["resolution"]),
+    ("search", "Search", "regions-eager", ac.SETTING_ORDERS["search"]),
+    ("branch_order", "BranchOrder", "right-left-head", ac.SETTING_ORDERS["branch_order"]),
     ("baselines", "Baselines", "cgroups", ()),
 ]
 

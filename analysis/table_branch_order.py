@@ -9,11 +9,11 @@ minimum clearance (mm), backtracks, local repairs. Median [interquartile range] 
 """
 import sys
 
-from ablation_common import (Cell, STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, get,
+from ablation_common import (SETTING_ORDERS, Cell, STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, get,
                              standard_columns, succeeded, table_main)
 
 BASELINE = "right-left-head"
-ORDER = ("right-left-head", "left-right-head", "head-right-left")
+ORDER = SETTING_ORDERS["branch_order"]
 
 
 def build(records):

@@ -12,12 +12,12 @@ minimum clearance (mm). Median [interquartile range] (analysis/ablation_common.p
 """
 import sys
 
-from ablation_common import (mm, Cell, Table, by_setting, clearance_achieved_cells, fraction_cell, get,
+from ablation_common import (SETTING_ORDERS, mm, Cell, Table, by_setting, clearance_achieved_cells, fraction_cell, get,
                              paired_ratios, raw_metric, searched_groups, sig, stat_cell, succeeded, table_main,
                              time_to_solution)
 
 BASELINE = "2"
-ORDER = ("0", "1", "2", "3", "4")
+ORDER = SETTING_ORDERS["clearance"]
 
 
 def build(records):

@@ -11,11 +11,11 @@ Cspace cells classified, collision checks, backtracks. Median [interquartile ran
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
+from ablation_common import (SETTING_ORDERS, STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
                              standard_columns, stat_cell, succeeded, table_main)
 
 BASELINE = "2"
-ORDER = ("1", "2", "3")
+ORDER = SETTING_ORDERS["grouping"]
 
 
 def build(records):

@@ -7,9 +7,9 @@ Usage: table_grouping_by_problem.py RECORDS.jsonl [--md OUT.md] [--tex OUT.tex] 
 """
 import sys
 
-from ablation_common import by_problem_table, table_main
+from ablation_common import SETTING_ORDERS, by_problem_table, table_main
 
-ORDER = ("1", "2", "3")
+ORDER = SETTING_ORDERS["grouping"]
 
 
 def build(records):

@@ -12,11 +12,11 @@ plane, and the runs whose base path is the same as with own_links (same problem 
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, base_path_length_m, by_setting, count,
+from ablation_common import (SETTING_ORDERS, STANDARD_HEADER, STANDARD_NOTE, Table, base_path_length_m, by_setting, count,
                              fraction_cell, paired_same, standard_columns, stat_cell, succeeded, table_main)
 
 BASELINE = "own_links"
-ORDER = ("own_links", "full_torso", "upright_thickness", "minimum_dimension")
+ORDER = SETTING_ORDERS["linkage"]
 
 
 def base_group(r):

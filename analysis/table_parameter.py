@@ -10,11 +10,11 @@ classified. Median [interquartile range] (analysis/ablation_common.py).
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
+from ablation_common import (SETTING_ORDERS, STANDARD_HEADER, STANDARD_NOTE, Table, backtracks_cell, by_setting, count, get,
                              raw_metric, standard_columns, stat_cell, succeeded, table_main)
 
 BASELINE = "nontemporal"
-ORDER = ("nontemporal", "temporal")
+ORDER = SETTING_ORDERS["parameter"]
 
 
 def build(records):

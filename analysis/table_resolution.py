@@ -10,11 +10,11 @@ seed), length (rad), minimum clearance (mm), cells classified, collision checks,
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, by_setting, count, get, standard_columns,
+from ablation_common import (SETTING_ORDERS, STANDARD_HEADER, STANDARD_NOTE, Table, by_setting, count, get, standard_columns,
                              stat_cell, table_main)
 
 BASELINE = "32"
-ORDER = ("16", "24", "32", "48", "64")
+ORDER = SETTING_ORDERS["resolution"]
 
 
 def build(records):

@@ -12,11 +12,11 @@ should give the same path. Median [interquartile range] (analysis/ablation_commo
 """
 import sys
 
-from ablation_common import (STANDARD_HEADER, STANDARD_NOTE, Table, by_setting, count, fraction_cell, get,
+from ablation_common import (SETTING_ORDERS, STANDARD_HEADER, STANDARD_NOTE, Table, by_setting, count, fraction_cell, get,
                              paired_same, standard_columns, stat_cell, table_main)
 
 BASELINE = "regions-eager"
-ORDER = ("regions-eager", "cells-eager", "cells-lazy")
+ORDER = SETTING_ORDERS["search"]
 
 
 def group_paths(r):

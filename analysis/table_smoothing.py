@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The smoothing table: none, shortcuts, shortcuts + NLopt (the default) and OMPL's PathSimplifier on the
-planner's output, from the records of experiments/ablations/*/smoothing.yaml.
+"""The smoothing table: none, shortcuts, shortcuts + NLopt (the default) and OMPL's PathSimplifier, plain and
+keeping each link as far as NLopt keeps it at the least (ompl-safety), on the planner's output, from the records
+of experiments/ablations/*/smoothing.yaml.
 
 Usage: table_smoothing.py RECORDS.jsonl [--md OUT.md] [--tex OUT.tex] [--check]
 
@@ -10,10 +11,10 @@ clearance (mm), the smoothing time (s) and the whole time. Median [interquartile
 """
 import sys
 
-from ablation_common import (mm, Table, by_setting, fraction_cell, get, sig, stat_cell, succeeded,
+from ablation_common import (SETTING_ORDERS, mm, Table, by_setting, fraction_cell, get, sig, stat_cell, succeeded,
                              table_main, time_to_solution)
 
-ORDER = ("none", "shortcut", "nlopt", "ompl")
+ORDER = SETTING_ORDERS["smoothing"]
 
 
 def change(r, name):
@@ -53,7 +54,7 @@ def build(records):
 
 def main(argv=None):
     return table_main(argv, __doc__.split("\n")[0], "table_smoothing.py", build,
-                      "Smoothing: none, shortcuts, NLopt, OMPL's PathSimplifier")
+                      "Smoothing: none, shortcuts, NLopt, OMPL's PathSimplifier (plain and at NLopt's clearance)")
 
 
 if __name__ == "__main__":

@@ -57,28 +57,42 @@ Coordinates all_dofs(const Figure& f) {
   return c;
 }
 
+/// A state is valid within the bounds and free of collision for `query`; with `required` (per environment link
+/// of the query, m), also when each link's clearance lower bound (link_clearance_lower_bounds at `cutoff_m`) is
+/// at least what it requires.
 class Validity : public ob::StateValidityChecker {
  public:
-  Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, Coordinates coords, CollisionQuery query)
-      : ob::StateValidityChecker(si), world_(world), coords_(std::move(coords)), query_(std::move(query)) {}
+  Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, Coordinates coords, CollisionQuery query,
+           std::vector<double> required = {}, double cutoff_m = 0)
+      : ob::StateValidityChecker(si), world_(world), coords_(std::move(coords)), query_(std::move(query)),
+        required_(std::move(required)), cutoff_m_(cutoff_m) {}
   bool isValid(const ob::State* s) const override {
     if (!si_->satisfiesBounds(s)) return false;
     thread_local FigureState state;
     forward_kinematics(world_.figure(), coords_.configuration(s), state);
-    return !world_.in_collision(state, query_);
+    if (world_.in_collision(state, query_)) return false;
+    if (required_.empty()) return true;
+    thread_local std::vector<DistanceBound> bounds;
+    world_.link_clearance_lower_bounds(state, query_, cutoff_m_, bounds);
+    for (size_t l = 0; l < required_.size(); ++l)
+      if (bounds[l].lower_m < required_[l]) return false;
+    return true;
   }
 
  private:
   const CollisionWorld& world_;
   const Coordinates coords_;
   const CollisionQuery query_;
+  const std::vector<double> required_;
+  const double cutoff_m_;
 };
 
 /// The joint space of `coords` with the collision world (restricted to `query`) as validity checker and
 /// OMPL's own discrete motion check, as MoveIt sets it up (a fraction of the space's extent); paths it accepts
 /// are certified afterwards.
 ob::SpaceInformationPtr space_information(const CollisionWorld& world, const Coordinates& coords,
-                                          const CollisionQuery& query, double motion_check_fraction) {
+                                          const CollisionQuery& query, double motion_check_fraction,
+                                          std::vector<double> required = {}, double cutoff_m = 0) {
   const Figure& f = world.figure();
   const unsigned n = static_cast<unsigned>(coords.dofs.size());
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -92,7 +106,7 @@ ob::SpaceInformationPtr space_information(const CollisionWorld& world, const Coo
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  si->setStateValidityChecker(std::make_shared<Validity>(si, world, coords, query));
+  si->setStateValidityChecker(std::make_shared<Validity>(si, world, coords, query, std::move(required), cutoff_m));
   si->setStateValidityCheckingResolution(motion_check_fraction);
   si->setup();
   return si;
@@ -235,7 +249,7 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
 }
 
 SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
-                                   double point_step, uint64_t seed) {
+                                   double point_step, uint64_t seed, double keep_m) {
   const auto t0 = Clock::now();
   seed_ompl_once(seed);
   const int n = certifier.world().figure().dof_count();
@@ -244,8 +258,19 @@ SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::ve
   for (int d = 0; d < n; ++d)
     extent += std::pow(certifier.world().figure().upper(d) - certifier.world().figure().lower(d), 2);
   const Coordinates coords = all_dofs(certifier.world().figure());
-  const ob::SpaceInformationPtr si = space_information(certifier.world(), coords, certifier.world().full_query(),
-                                                       certifier.discrete_step() / std::max(1e-9, std::sqrt(extent)));
+  const CollisionQuery& query = certifier.world().full_query();
+  // With keep_m, each link keeps what the smoother requires of it at the least (clearance_requirements' kept,
+  // keep_m the safety distance), measured as the smoother measures it. (Not the smoother's first requirement,
+  // which pushes links the input ran nearer out to the ends' clearance: the simplifier cannot push, and
+  // on two_apertures and human48_two_apertures, whose raw paths come within 1.4 and 3.6 mm, it then returned
+  // the raw path or one the certificate refused.)
+  const double cutoff_m = keep_m + 0.05;
+  std::vector<double> required;
+  if (keep_m > 0)
+    required = clearance_requirements(certifier.world(), query, trajectory, keep_m, point_step, cutoff_m).kept;
+  const ob::SpaceInformationPtr si = space_information(certifier.world(), coords, query,
+                                                       certifier.discrete_step() / std::max(1e-9, std::sqrt(extent)),
+                                                       std::move(required), cutoff_m);
   og::PathGeometric path(si);
   ob::ScopedState<> s(si->getStateSpace());
   for (const Eigen::VectorXd& q : trajectory) {

@@ -41,8 +41,11 @@ PlanResult plan_with_ompl(const Problem& problem, const OmplSettings& settings, 
 /// trajectory, as the baseline for anthroplan's smoothing; the output is resampled at `point_step`. For
 /// apply_smoother (smoothing/smooth_plan.h). `seed` is OMPL's global seed, as OmplSettings::seed. Where OMPL
 /// returns a longer path than its input (its repair step can), the input is returned and `nlopt_result` (the
-/// record's optimizer_stop) says "longer_than_input".
+/// record's optimizer_stop) says "longer_than_input". With keep_m > 0 its validity checker also requires of
+/// each link the clearance that anthroplan's smoother keeps at the least (clearance_requirements' kept, with
+/// keep_m as the safety distance: keep_m, or the input's least where that is less), for the comparison at
+/// equal clearance.
 SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
-                                   double point_step, uint64_t seed);
+                                   double point_step, uint64_t seed, double keep_m = 0);
 
 }  // namespace anthroplan

@@ -52,7 +52,9 @@ const char* kHelp =
     "  --direct-first on|off      first offer the straight start-goal motion to the certificate; when it\n"
     "                             passes, no group is searched (default on; off: the paper's groups alone)\n"
     "  --smooth M                 none, shortcut or nlopt (default): shortcuts, then NLopt over the waypoints;\n"
-    "                             ompl: OMPL's PathSimplifier (the baseline)\n"
+    "                             ompl: OMPL's PathSimplifier (the baseline); ompl-safety: the same, each\n"
+    "                             link kept as far as nlopt keeps it at the least (--safety-distance, or\n"
+    "                             less where the raw path came nearer): the comparison at equal clearance\n"
     "  --smoothing-algorithm A    gradient (default: CCSAQ, analytic gradients) or derivative_free (COBYLA)\n"
     "  --safety-distance X        clearance (m) the smoothed path keeps where the raw one had it (default 0.01)\n"
     "  --certify-step X           certification step, rad (default 0.01): the certificate refines clearances\n"
@@ -87,6 +89,7 @@ int plan_command(const std::vector<std::string>& args) {
     std::string planner = "cgroups";
     std::string dump_dir;          // --dump-cspace
     bool ompl_simplifier = false;  // --smooth ompl: OMPL's PathSimplifier, the baseline for ours
+    bool ompl_keeps_safety = false;  // --smooth ompl-safety: the same, keeping what our smoother keeps
     std::string output;
     bool quiet = false;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -185,7 +188,10 @@ int plan_command(const std::vector<std::string>& args) {
         }
       } else if (a == "--smooth") {
         const std::string v = value();
-        ompl_simplifier = v == "ompl";
+        if (v != "none" && v != "shortcut" && v != "nlopt" && v != "ompl" && v != "ompl-safety")
+          throw std::invalid_argument("--smooth expects none, shortcut, nlopt, ompl or ompl-safety, not '" + v + "'");
+        ompl_simplifier = v == "ompl" || v == "ompl-safety";
+        ompl_keeps_safety = v == "ompl-safety";
         if (!ompl_simplifier) smoothing.method = parse_smoothing_method(v);
       }
       else if (a == "--smoothing-algorithm") {
@@ -244,9 +250,11 @@ int plan_command(const std::vector<std::string>& args) {
     if (settings.progress && result.status == "solved" && smoothing.method != SmoothingSettings::Method::none)
       settings.progress(std::string("smoothing (") + smoothing_method_name(smoothing.method) + ")");
     if (ompl_simplifier)
-      apply_smoother(world, settings.certify_step, "ompl:PathSimplifier",
+      apply_smoother(world, settings.certify_step,
+                     ompl_keeps_safety ? "ompl:PathSimplifier-safety" : "ompl:PathSimplifier",
                      [&](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) {
-                       return simplify_with_ompl(c, t, settings.playback_step, settings.seed);
+                       return simplify_with_ompl(c, t, settings.playback_step, settings.seed,
+                                                 ompl_keeps_safety ? smoothing.safety_distance_m : 0.0);
                      },
                      result);
     else

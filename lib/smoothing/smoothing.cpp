@@ -245,6 +245,30 @@ std::string optimize_waypoints(WaypointProblem& p, const SmoothingSettings& s, c
   return result;
 }
 
+ClearanceRequirements clearance_requirements(const CollisionWorld& world, const CollisionQuery& query,
+                                             const Path& trajectory, double safety_m, double step, double cutoff_m) {
+  ClearanceRequirements out;
+  const size_t links = query.environment_links().size();
+  FigureState state;
+  std::vector<DistanceBound> bounds;
+  auto least_over = [&](const Path& points, std::vector<double>& least) {
+    least.assign(links, safety_m);
+    for (const Eigen::VectorXd& q : points) {
+      forward_kinematics(world.figure(), q, state);
+      world.link_clearance_lower_bounds(state, query, cutoff_m, bounds);
+      for (size_t l = 0; l < links; ++l) least[l] = std::min(least[l], bounds[l].lower_m);
+    }
+  };
+  least_over(resample_path(trajectory, step), out.kept);
+  std::vector<double> at_ends;
+  least_over({trajectory.front(), trajectory.back()}, at_ends);
+  const double ends = links ? *std::min_element(at_ends.begin(), at_ends.end()) : safety_m;
+  for (double& k : out.kept) k -= 1e-6;
+  out.required.resize(links);
+  for (size_t l = 0; l < links; ++l) out.required[l] = std::max(out.kept[l], ends - 1e-6);
+  return out;
+}
+
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
   SmoothingResult out;
@@ -310,25 +334,12 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     if (c > 0) moving_links.push_back(l);
   }
   wp.moving = certifier.world().make_query(moving_links, {});
-  // Required of each link: the safety distance where its least clearance along the input (`kept`) was that
-  // much, and elsewhere at least the path's least clearance at its ends (no path keeps more than its start and
-  // goal have: the human's feet and the robot's tracks are 1 cm above the floor), so that links the input ran
-  // nearer an obstacle than that are pushed away, where the geometry allows it.
+  // Required of each link: clearance_requirements (smoothing.h).
   wp.cutoff = s.safety_distance_m + 0.05;
-  std::vector<double> kept(moving_links.size(), s.safety_distance_m);
-  std::vector<double> value;
-  for (const auto& q : resample_path(trajectory, s.max_point_step)) {
-    wp.clearances(q, value, nullptr);
-    for (size_t l = 0; l < value.size(); ++l) kept[l] = std::min(kept[l], value[l]);
-  }
-  double ends_clearance = s.safety_distance_m;
-  for (const Eigen::VectorXd* q : {&trajectory.front(), &trajectory.back()}) {
-    wp.clearances(*q, value, nullptr);
-    for (double v : value) ends_clearance = std::min(ends_clearance, v);
-  }
-  for (double& r : kept) r -= 1e-6;
-  wp.required.resize(kept.size());
-  for (size_t l = 0; l < kept.size(); ++l) wp.required[l] = std::max(kept[l], ends_clearance - 1e-6);
+  const ClearanceRequirements requirements =
+      clearance_requirements(certifier.world(), wp.moving, trajectory, s.safety_distance_m, s.max_point_step, wp.cutoff);
+  const std::vector<double>& kept = requirements.kept;
+  wp.required = requirements.required;
   // Where those requirements cannot all be met (a hand through a narrow aperture), the optimizer may end short
   // of them: its result is kept when no link there comes nearer an obstacle than the input's least clearance
   // (`least`), and otherwise the optimization runs again requiring of each link only what it kept.

@@ -58,6 +58,21 @@ struct SmoothingResult {
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& trajectory,
                                   const SmoothingSettings& settings);
 
+/// What the smoother requires of each environment link of `query` (m), measured by the links' clearance lower
+/// bounds (CollisionWorld::link_clearance_lower_bounds at cutoff_m >= safety_m) on `trajectory` resampled at
+/// `step`. `kept`: the least of safety_m and the link's least clearance along it, less 1e-6 (a link the input
+/// ran nearer an obstacle need not come farther). `required`: at least the least clearance that any link
+/// keeps at the trajectory's ends (at most safety_m, less 1e-6), where the link kept less: no path keeps more
+/// than its start and goal have, and links the input ran nearer are pushed out to that where the geometry
+/// allows. The smoother asks for `required` and falls back to `kept` (smooth_trajectory); OMPL's
+/// PathSimplifier is given `required` for the comparison at equal clearance (baselines/ompl_planner.h).
+struct ClearanceRequirements {
+  std::vector<double> kept, required;
+};
+ClearanceRequirements clearance_requirements(const CollisionWorld& world, const CollisionQuery& query,
+                                             const std::vector<Eigen::VectorXd>& trajectory, double safety_m,
+                                             double step, double cutoff_m);
+
 /// "none", "shortcut", "nlopt"; and back (throws std::invalid_argument for anything else).
 const char* smoothing_method_name(SmoothingSettings::Method m);
 SmoothingSettings::Method parse_smoothing_method(const std::string& name);

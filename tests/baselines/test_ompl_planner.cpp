@@ -4,6 +4,7 @@
 #include "baselines/ompl_planner.h"
 #include "scene/problem.h"
 #include "smoothing/smooth_plan.h"
+#include "smoothing/smoothing.h"
 #include "test_support.h"
 
 namespace anthroplan {
@@ -86,6 +87,36 @@ TEST(OmplPathSimplifier, EitherACertifiedSimplerPathOrTheRejectionIsRecorded) {
     } else {
       EXPECT_EQ(r.trajectory, raw);  // rejected: the planner's trajectory stays
     }
+  }
+}
+
+TEST(OmplPathSimplifier, GivenTheSafetyDistanceItKeepsEachLinkAsFarAsTheSmootherKeepsIt) {
+  // Unconstrained, PathSimplifier brings human_clutter's links to 8.2 mm and bomb_robot_clutter's tracks into
+  // the dividing wall (the certificate refuses that path); required to keep what our smoother keeps at the
+  // least (1 cm, or the raw path's least where less), it does, and both certify.
+  for (const char* name : {"human_clutter", "bomb_robot_clutter"}) {
+    SCOPED_TRACE(name);
+    const Problem p = load_problem(test::kData + "/problems/" + std::string(name) + ".yaml");
+    const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+    PlanResult planned = plan(p, PlannerSettings{}, world);
+    ASSERT_EQ(planned.status, "solved");
+    PlanResult plain = planned, keeping = planned;
+    for (PlanResult* r : {&plain, &keeping})
+      apply_smoother(world, 0.01, "ompl",
+                     [&](const PathCertifier& c, const std::vector<Eigen::VectorXd>& t) {
+                       return simplify_with_ompl(c, t, 0.05, 1, r == &keeping ? 0.01 : 0.0);
+                     },
+                     *r);
+    EXPECT_TRUE(plain.smoothing != "ompl" || plain.metrics.min_clearance_m < 0.009) << plain.smoothing;
+    ASSERT_EQ(keeping.smoothing, "ompl");  // not rejected
+    EXPECT_TRUE(keeping.certified);
+    EXPECT_LT(keeping.metrics.length_rad, 0.9 * planned.metrics.length_rad);
+    const PathCertifier certifier(world, world.full_query(), 0.01);
+    const ClearanceRequirements asked =
+        clearance_requirements(world, world.full_query(), planned.trajectory, 0.01, 0.05, 0.06);
+    const ClearanceRequirements kept =
+        clearance_requirements(world, world.full_query(), keeping.trajectory, 0.01, 0.05, 0.06);
+    for (size_t l = 0; l < asked.kept.size(); ++l) EXPECT_GE(kept.kept[l], asked.kept[l] - 1e-3) << "link " << l;
   }
 }
 

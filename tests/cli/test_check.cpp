@@ -168,8 +168,10 @@ TEST(PlanCommand, NeverWritesOverItsInputsOrIntoWhatIsNotAPlainFile) {
 TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {
   test::TempDir dir;
   // OMPL's planner, and OMPL's simplifier on our planner's path (on box_reach its result depends on the seed;
-  // seed 8's is certified and kept): each run twice, each run its own process.
-  for (const std::string options : {"--planner ompl:RRTConnect --seed 7 --smooth none", "--seed 8 --smooth ompl"}) {
+  // seed 8's is certified and kept), plain and keeping the smoother's clearance: each run twice, each run its
+  // own process.
+  for (const std::string options :
+       {"--planner ompl:RRTConnect --seed 7 --smooth none", "--seed 8 --smooth ompl", "--seed 8 --smooth ompl-safety"}) {
     SCOPED_TRACE(options);
     std::string records[2];
     for (int k = 0; k < 2; ++k) {
@@ -180,9 +182,10 @@ TEST(PlanCommand, OmplRunsAreRepeatableWithTheSameSeed) {
       std::ifstream in(out);
       records[k].assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     }
-    EXPECT_NE(records[0].find(options.find("--planner") == 0 ? "\"planner\":\"ompl:RRTConnect\""
-                                                               : "\"method\":\"ompl:PathSimplifier\""),
-              std::string::npos);
+    const std::string expected = options.find("--planner") == 0       ? "\"planner\":\"ompl:RRTConnect\""
+                                 : options.find("ompl-safety") != std::string::npos ? "\"method\":\"ompl:PathSimplifier-safety"
+                                                                                    : "\"method\":\"ompl:PathSimplifier\"";
+    EXPECT_NE(records[0].find(expected), std::string::npos);
     const auto points = [](const std::string& r) { return r.substr(r.find("\"joint_trajectory\"")); };
     EXPECT_EQ(points(records[0]), points(records[1]));
   }

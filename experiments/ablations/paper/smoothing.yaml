@@ -1,4 +1,6 @@
-# Ablation (smoothing, paper profile): post-processing: none, shortcuts, shortcuts + NLopt (the default), OMPL's PathSimplifier.
+# Ablation (smoothing, paper profile): post-processing: none, shortcuts, shortcuts + NLopt (the default), OMPL's
+# PathSimplifier, and PathSimplifier required to keep each link as far as NLopt keeps it at the least (the
+# comparison at equal clearance).
 # The shipped problems, the generated families (data/generated/), the first MotionBenchMaker Baxter
 # problems of both sets, one seed, 10 s per run (make paper PROFILE=paper). About an hour on 2 cores for all
 # eight cgroups ablations. One seed: the planner's own path does not depend on it (the seed
@@ -33,4 +35,5 @@ settings:
   - {label: shortcut, args: [--smooth, shortcut]}
   - {label: nlopt, args: [--smooth, nlopt]}
   - {label: ompl, args: [--smooth, ompl]}
+  - {label: ompl-safety, args: [--smooth, ompl-safety]}
 seeds: [1]

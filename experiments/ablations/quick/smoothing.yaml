@@ -1,4 +1,6 @@
-# Ablation (smoothing, quick profile): post-processing: none, shortcuts, shortcuts + NLopt (the default), OMPL's PathSimplifier.
+# Ablation (smoothing, quick profile): post-processing: none, shortcuts, shortcuts + NLopt (the default), OMPL's
+# PathSimplifier, and PathSimplifier required to keep each link as far as NLopt keeps it at the least (the
+# comparison at equal clearance).
 # Three shipped problems, one seed, 10 s per run: a small version of the paper's table for CI
 # (make paper). The paper profile is experiments/ablations/paper/smoothing.yaml.
 format: anthroplan-sweep/1
@@ -15,4 +17,5 @@ settings:
   - {label: shortcut, args: [--smooth, shortcut]}
   - {label: nlopt, args: [--smooth, nlopt]}
   - {label: ompl, args: [--smooth, ompl]}
+  - {label: ompl-safety, args: [--smooth, ompl-safety]}
 seeds: [1]
