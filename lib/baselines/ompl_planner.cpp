@@ -264,7 +264,7 @@ SmoothingResult simplify_with_ompl(const PathCertifier& certifier, const std::ve
   // which pushes links the input ran nearer out to the ends' clearance: the simplifier cannot push, and
   // on two_apertures and human48_two_apertures, whose raw paths come within 1.4 and 3.6 mm, it then returned
   // the raw path or one the certificate refused.)
-  const double cutoff_m = keep_m + 0.05;
+  const double cutoff_m = keep_m + kClearanceReach_m;
   std::vector<double> required;
   if (keep_m > 0)
     required = clearance_requirements(certifier.world(), query, trajectory, keep_m, point_step, cutoff_m).kept;

@@ -335,7 +335,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   wp.moving = certifier.world().make_query(moving_links, {});
   // Required of each link: clearance_requirements (smoothing.h).
-  wp.cutoff = s.safety_distance_m + 0.05;
+  wp.cutoff = s.safety_distance_m + kClearanceReach_m;
   const ClearanceRequirements requirements =
       clearance_requirements(certifier.world(), wp.moving, trajectory, s.safety_distance_m, s.max_point_step, wp.cutoff);
   const std::vector<double>& kept = requirements.kept;

@@ -66,6 +66,9 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const std::vec
 /// than its start and goal have, and links the input ran nearer are pushed out to that where the geometry
 /// allows. The smoother asks for `required` and falls back to `kept` (smooth_trajectory); OMPL's
 /// PathSimplifier is given `required` for the comparison at equal clearance (baselines/ompl_planner.h).
+/// How far beyond the safety distance the smoother's clearance queries look (m): their cutoff is the safety
+/// distance plus this (a shorter reach made the smoother's results erratic: docs/measurements.md).
+constexpr double kClearanceReach_m = 0.05;
 struct ClearanceRequirements {
   std::vector<double> kept, required;
 };
