@@ -998,7 +998,8 @@ double CollisionWorld::link_clearance_exact(const FigureState& state, int link) 
 bool CollisionWorld::has_geometry(int link) const { return !links_[link].empty(); }
 const Sphere& CollisionWorld::link_bound(int link) const { return links_[link].bound_B; }
 
-bool CollisionWorld::link_env_separated(const FigureState& state, int link, double any_m, double vertical_m) const {
+CollisionWorld::Separation CollisionWorld::link_env_separation(const FigureState& state, int link, double any_m,
+                                                                double vertical_m) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
@@ -1009,12 +1010,13 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
   // A non-convex piece in reach has no face planes: settled before collecting the pieces near the link (a
   // large mesh's triangles in reach are many).
   for (int k : nonconvex_pieces_)
-    if (box_distance(env_->pieces()[k].bounds, centre_W) <= reach) return false;
+    if (box_distance(env_->pieces()[k].bounds, centre_W) <= reach) return Separation::unknown;
   env_->nearby_pieces(centre_W, reach, hits);
   hull_W.clear();
+  bool within = false;
   for (const auto& h : hits) {
     const ObstaclePiece& piece = env_->pieces()[h.piece];
-    if (!piece.convex || h.inside) return false;
+    if (!piece.convex || h.inside) return Separation::unknown;
     bool separated = false;
     for (const Eigen::Vector4d& pl : piece.planes) {
       const Vec3 n = pl.head<3>();
@@ -1040,9 +1042,14 @@ bool CollisionWorld::link_env_separated(const FigureState& state, int link, doub
         }
       if (separated) break;
     }
-    if (!separated) return false;
+    // No face plane of the piece separates (an edge or a face of the link's hull faces it): a plane between
+    // the two that GJK finds, with the hull more than the motion in any direction beyond it.
+    if (!separated && !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), any_m)) {
+      if (!g.convex) return Separation::unknown;
+      within = true;  // the other pieces may still make it unknown
+    }
   }
-  return true;
+  return within ? Separation::within : Separation::apart;
 }
 
 bool CollisionWorld::collides_throughout(const FigureState& state, const CollisionQuery& query,
@@ -1102,9 +1109,14 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
       return env_->clear_of(c, r) || env_->ball_free(c, r);
     });
     if (spheres_clear) continue;
-    if (link_env_separated(state, l, m, std::min(m, margins.vertical_m[l]))) continue;
-    // Refine only as far as needed to decide "farther than m".
-    if (!refine || !(link_clearance_above(state, l, m, std::max(1e-4, 0.05 * m), 400).lower_m > m)) return false;
+    const Separation separation = link_env_separation(state, l, m, std::min(m, margins.vertical_m[l]));
+    if (separation == Separation::apart) continue;
+    // Refine only as far as needed to decide "farther than m", and only where the hulls could not decide it (a
+    // convex link within m of a convex piece is no farther from it: MotionBenchMaker easy 0029's certificate
+    // refined 245 times, 6.4 ms, and never proved more).
+    if (!refine || separation == Separation::within ||
+        !(link_clearance_above(state, l, m, std::max(1e-4, 0.05 * m), 400).lower_m > m))
+      return false;
   }
   // Each pair link's bound centre, posed once: a link takes part in many pairs (Baxter: 561 pairs, 42 links).
   thread_local std::vector<Vec3> bound_centre_W;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "collision/collision_fixtures.h"
+#include "collision/motion_bound.h"
 #include "model/tiny_arm.h"
 #include "model/urdf_loader.h"
 
@@ -48,6 +49,36 @@ TEST(CollisionWorld, CubeAgainstABoxAtKnownPositions) {
   EXPECT_TRUE(world.in_collision_exact(cube.at(0.9, 0), world.full_query(), &contacts));
   ASSERT_EQ(contacts.size(), 1u);
   EXPECT_EQ(world.describe(contacts[0]), "cube - obstacle 'thing'");
+}
+
+TEST(CollisionWorld, AMovingCubeIsProvenClearOfABoxThatFacesItWithAnEdge) {
+  // The box is turned 45 degrees about the vertical, its edge towards the cube: no face plane of the box has
+  // the whole cube beyond it, but the cube's own face separates the two (found by GJK). The cube's face at
+  // x + 0.1, the box's edge at 1 - 0.1 * sqrt(2): 5.86 cm apart at x = 0.7.
+  const CubeFigure cube;
+  Environment env;
+  env.obstacles.push_back({"edge", {PlacedShape{Shape::box(Vec3(0.2, 0.2, 0.2)),
+                                                pose_from_xyz_rpy(Vec3(1, 0, 0), Vec3(0, 0, M_PI / 4))}}});
+  const CollisionWorld world(*cube.figure, env);
+  const MotionBound bound(world);
+  LinkMargins margins;
+  const FigureState at = cube.at(0.7, 0);
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(3);
+  for (double dx : {0.03, 0.05}) {
+    dq[0] = dx;
+    bound.link_margins(dq, margins);
+    // Proven without the clearance refinement (the certificate's cheaper tiers) as with it.
+    EXPECT_TRUE(world.clear_by(at, world.full_query(), margins, false)) << dx;
+    EXPECT_TRUE(world.clear_by(at, world.full_query(), margins, true)) << dx;
+    for (double u : {-1.0, -0.5, 0.0, 0.5, 1.0})
+      EXPECT_FALSE(world.in_collision_exact(cube.at(0.7 + u * dx, 0), world.full_query())) << dx << " " << u;
+  }
+  // Moved 7 cm towards it the cube meets the box: no proof, with the refinement or without.
+  dq[0] = 0.07;
+  bound.link_margins(dq, margins);
+  EXPECT_FALSE(world.clear_by(at, world.full_query(), margins, false));
+  EXPECT_FALSE(world.clear_by(at, world.full_query(), margins, true));
+  EXPECT_TRUE(world.in_collision_exact(cube.at(0.77, 0), world.full_query()));
 }
 
 TEST(CollisionWorld, ALinkWhollyInsideAnObstacleCollidesAndSoDoesAnObstacleInsideALink) {
