@@ -782,6 +782,22 @@ DistanceBound CollisionWorld::link_clearance_above(const FigureState& state, int
   // The lower bound returned is the largest of the sphere bound and two that are no larger than the least
   // upper bound found: once that is at most above_m (plus the slack), no refinement can lift it above.
   if (above_m > -kInf && sphere_lower - kClearanceSlack_m > above_m) return {sphere_lower - kClearanceSlack_m, kInf};
+  // A convex link among convex pieces: its distance to each is that of its hull, which GJK finds to about
+  // 1e-6 m (hull_distance_lower_bound), with the link point that attains it; that point's own distance to the
+  // piece bounds it above. Taken when the interval is as narrow as asked; else both bounds start the surface
+  // search below.
+  double upper = kInf;
+  Vec3 witness_link = Vec3::Zero(), witness_obstacle = Vec3::Zero();
+  if (g.convex && !g.hull_B.empty()) {
+    const DistanceBound b = convex_link_clearance(state, link, sphere_lower);
+    if (b.link >= 0) {
+      if (b.upper_m - b.lower_m <= tolerance_m || (above_m > -kInf && b.lower_m > above_m)) return b;
+      sphere_lower = b.lower_m + kClearanceSlack_m;  // (no less than the sphere bound)
+      upper = b.upper_m - kClearanceSlack_m;
+      witness_link = b.link_point_W;
+      witness_obstacle = b.obstacle_point_W;
+    }
+  }
   // The link is free, so its distance to the environment is the least distance of its surface.
   struct Node {
     Vec3 v[3];
@@ -789,8 +805,6 @@ DistanceBound CollisionWorld::link_clearance_above(const FigureState& state, int
     bool operator>(const Node& o) const { return lower > o.lower; }
   };
   std::priority_queue<Node, std::vector<Node>, std::greater<Node>> open;
-  double upper = kInf;
-  Vec3 witness_link = Vec3::Zero(), witness_obstacle = Vec3::Zero();
   int evaluations = 0;
   std::vector<EnvironmentGeometry::PieceHit> hits;
   auto evaluate = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -844,6 +858,42 @@ DistanceBound CollisionWorld::link_clearance_above(const FigureState& state, int
       std::isfinite(upper) ? std::min(upper, link_lower_bound(state, link, upper, hits, hull_W).lower_m) : -kInf;
   const double lower = std::max({sphere_lower, surface_lower, plane_lower});
   return {lower - kClearanceSlack_m, upper + kClearanceSlack_m, link, witness_link, witness_obstacle};
+}
+
+DistanceBound CollisionWorld::convex_link_clearance(const FigureState& state, int link, double sphere_lower) const {
+  const LinkGeometry& g = links_[link];
+  const Pose& X_WB = state.X_WB[figure_.links()[link].body];
+  // The link's hull vertices' mean lies in the (convex) link: its distance to the obstacles bounds the link's,
+  // so only pieces within that of the link's bound can be nearer.
+  Vec3 mean_B = Vec3::Zero();
+  for (const Vec3& v : g.hull_B) mean_B += v;
+  mean_B /= static_cast<double>(g.hull_B.size());
+  const double inner = env_->signed_distance(transform_point(X_WB, mean_B));
+  if (!(inner > 0) || !std::isfinite(inner)) return {};
+  thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
+  env_->nearby_pieces(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + inner, hits);
+  DistanceBound out{kInf, inner, link};
+  out.link_point_W = transform_point(X_WB, mean_B);
+  double lower = kInf;
+  for (const auto& h : hits) {
+    const ObstaclePiece& piece = env_->pieces()[h.piece];
+    if (!piece.convex || h.inside) return {};
+    Vec3 at = Vec3::Zero(), normal = Vec3::Zero();
+    const double gap = hull_distance_lower_bound(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), &at, &normal);
+    if (!(gap > 0)) return {};
+    lower = std::min(lower, gap);
+    Vec3 closest = Vec3::Zero();
+    const double up = env_->piece_signed_distance(h.piece, at, &closest);
+    if (up < out.upper_m) {
+      out.upper_m = up;
+      out.link_point_W = at;
+      out.obstacle_point_W = closest;
+    }
+  }
+  lower = std::min(lower, out.upper_m);  // no piece in reach: the link is farther than `inner` from all
+  out.lower_m = std::max(sphere_lower, lower) - kClearanceSlack_m;
+  out.upper_m += kClearanceSlack_m;
+  return out;
 }
 
 DistanceBound CollisionWorld::link_lower_bound(const FigureState& state, int l, double cutoff_m,

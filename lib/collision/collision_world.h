@@ -252,6 +252,11 @@ class CollisionWorld {
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.
   const EnvironmentGeometry& body_field(int body) const;
+  /// link_clearance_above's answer for a convex link whose obstacle pieces within reach are all convex: the
+  /// least GJK distance of its hull to them below, a link point's distance to the nearest above (both with the
+  /// clearance slack), and that point with its obstacle point; link -1 where it does not apply (a non-convex or
+  /// containing piece in reach, a link that meets one). `sphere_lower`: a lower bound already known.
+  DistanceBound convex_link_clearance(const FigureState& state, int link, double sphere_lower) const;
   /// link_clearance_lower_bounds for one link (hits and hull_W: scratch).
   DistanceBound link_lower_bound(const FigureState& state, int link, double cutoff_m,
                                  std::vector<EnvironmentGeometry::PieceHit>& hits, std::vector<Vec3>& hull_W) const;
