@@ -772,8 +772,13 @@ DistanceBound CollisionWorld::link_clearance_above(const FigureState& state, int
                                                    double tolerance_m, int budget) const {
   const LinkGeometry& g = links_[link];
   if (g.empty() || env_->pieces().empty()) return {kInf, kInf};
+  return link_clearance_from(state, link, sphere_lower_bound(state, link), above_m, tolerance_m, budget);
+}
+
+DistanceBound CollisionWorld::link_clearance_from(const FigureState& state, int link, double sphere_lower,
+                                                  double above_m, double tolerance_m, int budget) const {
+  const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
-  double sphere_lower = sphere_lower_bound(state, link);
   if (sphere_lower <= 0.0) {
     // Clearance counts every obstacle, allowed ones too (as link_clearance_exact does).
     if (link_env_exact(state, link, nullptr, false)) return {sphere_lower - kClearanceSlack_m, 0.0};
@@ -882,12 +887,27 @@ DistanceBound CollisionWorld::convex_link_clearance(const FigureState& state, in
     const double gap = hull_distance_lower_bound(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), &at, &normal);
     if (!(gap > 0)) return {};
     lower = std::min(lower, gap);
-    Vec3 closest = Vec3::Zero();
-    const double up = env_->piece_signed_distance(h.piece, at, &closest);
-    if (up < out.upper_m) {
-      out.upper_m = up;
-      out.link_point_W = at;
-      out.obstacle_point_W = closest;
+    // Above: the distance to the piece of the hull vertex least along the gap's direction, and of the mean of
+    // all the vertices that lie as low (to 0.1 um): the middle of a face or edge that faces the piece, which
+    // its nearest point mostly faces too (a face before an edge, two faces side by side).
+    Vec3 support_W = Vec3::Zero();
+    int supporting = 0;
+    const double least = normal.dot(at);
+    for (const Vec3& v : g.hull_B) {
+      const Vec3 v_W = transform_point(X_WB, v);
+      if (normal.dot(v_W) <= least + 1e-7) {
+        support_W += v_W;
+        ++supporting;
+      }
+    }
+    for (const Vec3& p : {at, Vec3(support_W / std::max(1, supporting))}) {
+      Vec3 closest = Vec3::Zero();
+      const double up = env_->piece_signed_distance(h.piece, p, &closest);
+      if (up < out.upper_m) {
+        out.upper_m = up;
+        out.link_point_W = p;
+        out.obstacle_point_W = closest;
+      }
     }
   }
   lower = std::min(lower, out.upper_m);  // no piece in reach: the link is farther than `inner` from all
@@ -1021,7 +1041,8 @@ DistanceBound CollisionWorld::clearance(const FigureState& state, const Collisio
       continue;
     }
     if (next.key >= out.upper_m) break;
-    const DistanceBound b = link_clearance(state, l, tolerance_m, budget);
+    const DistanceBound b = env_->pieces().empty() ? DistanceBound{kInf, kInf}
+                                                   : link_clearance_from(state, l, next.key, -kInf, tolerance_m, budget);
     if (b.upper_m < out.upper_m) {
       if (nearest_link) *nearest_link = l;
       out.link = b.link;

@@ -252,6 +252,10 @@ class CollisionWorld {
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.
   const EnvironmentGeometry& body_field(int body) const;
+  /// link_clearance_above with the link's sphere bound (sphere_lower_bound) already computed. @pre the link
+  /// has geometry and the environment obstacles.
+  DistanceBound link_clearance_from(const FigureState& state, int link, double sphere_lower, double above_m,
+                                    double tolerance_m, int budget) const;
   /// link_clearance_above's answer for a convex link whose obstacle pieces within reach are all convex: the
   /// least GJK distance of its hull to them below, a link point's distance to the nearest above (both with the
   /// clearance slack), and that point with its obstacle point; link -1 where it does not apply (a non-convex or

@@ -51,7 +51,7 @@ TEST(CollisionWorld, CubeAgainstABoxAtKnownPositions) {
   EXPECT_EQ(world.describe(contacts[0]), "cube - obstacle 'thing'");
 }
 
-TEST(CollisionWorld, AMovingCubeIsProvenClearOfABoxThatFacesItWithAnEdge) {
+TEST(CollisionWorld, AMovingCubeIsProvenClearOfABoxThatFacesItWithAnEdgeAndItsClearanceIsTight) {
   // The box is turned 45 degrees about the vertical, its edge towards the cube: no face plane of the box has
   // the whole cube beyond it, but the cube's own face separates the two (found by GJK). The cube's face at
   // x + 0.1, the box's edge at 1 - 0.1 * sqrt(2): 5.86 cm apart at x = 0.7.
@@ -79,6 +79,12 @@ TEST(CollisionWorld, AMovingCubeIsProvenClearOfABoxThatFacesItWithAnEdge) {
   EXPECT_FALSE(world.clear_by(at, world.full_query(), margins, false));
   EXPECT_FALSE(world.clear_by(at, world.full_query(), margins, true));
   EXPECT_TRUE(world.in_collision_exact(cube.at(0.77, 0), world.full_query()));
+  // The clearance, to a hundredth of a millimetre (a convex link and piece: by GJK), holds the exact gap.
+  const double gap = 1.0 - 0.1 * std::sqrt(2.0) - 0.8;
+  const DistanceBound b = world.link_clearance(at, world.full_query().environment_links().front(), 1e-5, 400);
+  EXPECT_LE(b.lower_m, gap);
+  EXPECT_GE(b.upper_m, gap);
+  EXPECT_LE(b.upper_m - b.lower_m, 1e-5);
 }
 
 TEST(CollisionWorld, ALinkWhollyInsideAnObstacleCollidesAndSoDoesAnObstacleInsideALink) {
