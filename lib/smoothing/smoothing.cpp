@@ -29,11 +29,14 @@ void constraint_callback(unsigned m, double* result, unsigned n, const double* x
 /// The objective plus a quadratic penalty on each constraint's shortfall beyond -margin (m), weighted by
 /// `weight`: unconstrained, so that a start deep in collision moves out (the constrained solver from such a
 /// start takes steps too small to leave). Gives up (nlopt::forced_stop) when, short of meeting every
-/// constraint, the largest shortfall has not improved for `patience` evaluations.
+/// constraint, the largest shortfall has not improved for `patience` evaluations, or is still more than
+/// `hopeless_m` after `hopeless_after` evaluations.
 struct PenaltyProblem {
   WaypointProblem* p;
   double weight, margin;
   int patience;
+  int hopeless_after;
+  double hopeless_m;
   std::vector<double> c, g;
   double best_shortfall = std::numeric_limits<double>::infinity();
   int since_best = 0;
@@ -53,6 +56,7 @@ double penalty_callback(unsigned n, const double* x, double* grad, void* data) {
   } else if (pp.best_shortfall > 0 && ++pp.since_best >= pp.patience) {
     throw nlopt::forced_stop();
   }
+  if (pp.p->evaluations >= pp.hopeless_after && pp.best_shortfall > pp.hopeless_m) throw nlopt::forced_stop();
   for (int i = 0; i < m; ++i) {
     const double over = pp.c[i] + pp.margin;
     if (over <= 0) continue;
@@ -128,6 +132,13 @@ constexpr double kDipDepth_m = 5e-4;
 constexpr double kPenaltyWeight = 1e4;
 constexpr double kPenaltyMargin_m = 0.005;
 constexpr int kPenaltyPatience = 30;
+/// A penalty phase whose largest shortfall is still above kPenaltyHopeless_m after kPenaltyHopelessAfter
+/// evaluations is given up: of 96 smoothings of the generated families' paths (ours with lazy cells, RRTConnect's
+/// and PRM's, five problems a family), the seven straight starts taken were within 2.3 cm by then, and the 17
+/// above 10 cm (bomb_clutter's straight motion through its furniture: still 18 to 45 cm short when the phase
+/// ended, after up to 29 ms on the other core while the first start's optimization had ended) never were.
+constexpr int kPenaltyHopelessAfter = 10;
+constexpr double kPenaltyHopeless_m = 0.1;
 constexpr double kStraightGiveUp_m = 0.01;
 constexpr double kStraightObjectiveRatio = 10;
 
@@ -406,7 +417,8 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     // problems the penalty phase ends at 2 to 5 times the first start's objective where the second phase
     // then goes on to a path as good or better, and at 30 times on human48_two_apertures, where the straight
     // motion went round the apertures' frames the long way.)
-    PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, {}, {}};
+    PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, kPenaltyHopelessAfter,
+                      kPenaltyHopeless_m, {}, {}};
     const bool gradient = s.algorithm == SmoothingSettings::Algorithm::gradient;
     nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(n));
     if (gradient) bound_ccsa(out_of_collision);
