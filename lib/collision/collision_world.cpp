@@ -873,12 +873,13 @@ DistanceBound CollisionWorld::convex_link_clearance(const FigureState& state, in
   Vec3 mean_B = Vec3::Zero();
   for (const Vec3& v : g.hull_B) mean_B += v;
   mean_B /= static_cast<double>(g.hull_B.size());
-  const double inner = env_->signed_distance(transform_point(X_WB, mean_B));
+  const Vec3 mean_W = transform_point(X_WB, mean_B);
+  Vec3 mean_closest_W = Vec3::Zero();
+  const double inner = env_->signed_distance(mean_W, 1e300, &mean_closest_W);
   if (!(inner > 0) || !std::isfinite(inner)) return {};
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
   env_->nearby_pieces(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + inner, hits);
-  DistanceBound out{kInf, inner, link};
-  out.link_point_W = transform_point(X_WB, mean_B);
+  DistanceBound out{kInf, inner, link, mean_W, mean_closest_W};
   double lower = kInf;
   for (const auto& h : hits) {
     const ObstaclePiece& piece = env_->pieces()[h.piece];
