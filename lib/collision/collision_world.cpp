@@ -336,11 +336,20 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   q.env_links_ = std::move(environment_links);
   q.self_pairs_ = std::move(self_pairs);
   // Links grouped by body (bodies ascending, links in the given order).
+  // Stable counting sorts (the planner builds a few queries per group and plan: no comparison sorts).
+  const size_t bodies = figure_.bodies().size();
+  auto stable_by = [](auto& items, size_t keys, auto key) {
+    std::vector<size_t> start(keys + 1, 0);
+    for (const auto& it : items) ++start[key(it) + 1];
+    for (size_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+    std::remove_reference_t<decltype(items)> sorted(items.size());
+    for (const auto& it : items) sorted[start[key(it)]++] = it;
+    items.swap(sorted);
+  };
   std::vector<std::pair<int, int>> body_link;  // (body, link)
   for (int l : q.env_links_)
     if (!links_[l].empty()) body_link.emplace_back(figure_.links()[l].body, l);
-  std::stable_sort(body_link.begin(), body_link.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  stable_by(body_link, bodies, [](const auto& x) { return static_cast<size_t>(x.first); });
   for (const auto& [body, l] : body_link) {
     if (q.env_bodies_.empty() || q.env_bodies_.back().body != body) q.env_bodies_.push_back({body, {}});
     q.env_bodies_.back().links.push_back(l);
@@ -368,9 +377,10 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
     }
     entries.push_back({ba, bb, a, b});
   }
-  std::stable_sort(entries.begin(), entries.end(), [](const PairEntry& x, const PairEntry& y) {
-    return std::tie(x.body_a, x.body_b, x.a) < std::tie(y.body_a, y.body_b, y.a);
-  });
+  // By (body_a, body_b, a), stably: least significant key first.
+  stable_by(entries, links_.size(), [](const PairEntry& e) { return static_cast<size_t>(e.a); });
+  stable_by(entries, bodies, [](const PairEntry& e) { return static_cast<size_t>(e.body_b); });
+  stable_by(entries, bodies, [](const PairEntry& e) { return static_cast<size_t>(e.body_a); });
   // Squared reaches, widened by a relative 1e-12 so that the rounding of the posed distances never calls
   // touching bounds apart.
   auto reach2 = [](double ra, double rb) { return (ra + rb) * (ra + rb) * (1 + 1e-12); };
