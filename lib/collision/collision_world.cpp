@@ -1095,7 +1095,6 @@ CollisionWorld::Separation CollisionWorld::link_env_separation(const FigureState
     if (box_distance(env_->pieces()[k].bounds, centre_W) <= reach) return Separation::unknown;
   env_->nearby_pieces(centre_W, reach, hits);
   hull_W.clear();
-  bool within = false;
   for (const auto& h : hits) {
     const ObstaclePiece& piece = env_->pieces()[h.piece];
     if (!piece.convex || h.inside) return Separation::unknown;
@@ -1126,12 +1125,10 @@ CollisionWorld::Separation CollisionWorld::link_env_separation(const FigureState
     }
     // No face plane of the piece separates (an edge or a face of the link's hull faces it): a plane between
     // the two that GJK finds, with the hull more than the motion in any direction beyond it.
-    if (!separated && !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), any_m)) {
-      if (!g.convex) return Separation::unknown;
-      within = true;  // the other pieces may still make it unknown
-    }
+    if (!separated && !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), any_m))
+      return g.convex ? Separation::within : Separation::unknown;  // within of this piece, whatever the others
   }
-  return within ? Separation::within : Separation::apart;
+  return Separation::apart;
 }
 
 bool CollisionWorld::collides_throughout(const FigureState& state, const CollisionQuery& query,

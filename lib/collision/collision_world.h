@@ -273,9 +273,10 @@ class CollisionWorld {
   /// How the link's hull lies against the obstacle pieces within reach while its points move by the margins
   /// (any_m in any direction, vertical_m of it vertically). `apart`: every piece is convex, and a face plane of
   /// it, or a plane that GJK finds between it and the hull (collision/hull_separation.h), has the hull more than
-  /// the motion beyond it. `within`: the link is convex, so are the pieces, and for some piece neither plane
-  /// is found: the link lies within any_m of it (within GJK's resolution), so no refinement of the clearance
-  /// can show it farther. `unknown`: otherwise (a non-convex link or piece, a centre inside a piece).
+  /// the motion beyond it. `within`: the link is convex, no non-convex piece is within reach, and for some convex
+  /// piece neither plane is found: the link lies within any_m of it (within GJK's resolution), so no
+  /// refinement of the clearance can show it farther. `unknown`: otherwise (a non-convex link or piece, a
+  /// centre inside a piece).
   enum class Separation { apart, within, unknown };
   Separation link_env_separation(const FigureState& state, int link, double any_m, double vertical_m) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
