@@ -335,8 +335,8 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
   CollisionQuery q;
   q.env_links_ = std::move(environment_links);
   q.self_pairs_ = std::move(self_pairs);
-  // Links grouped by body (bodies ascending, links in the given order).
-  // Stable counting sorts (the planner builds a few queries per group and plan: no comparison sorts).
+  // Sorts `items` stably by key(item) in [0, keys), counting (the planner builds a few queries per group and
+  // plan: no comparison sorts).
   const size_t bodies = figure_.bodies().size();
   auto stable_by = [](auto& items, size_t keys, auto key) {
     std::vector<size_t> start(keys + 1, 0);
@@ -346,6 +346,7 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
     for (const auto& it : items) sorted[start[key(it)]++] = it;
     items.swap(sorted);
   };
+  // Links grouped by body (bodies ascending, links in the given order).
   std::vector<std::pair<int, int>> body_link;  // (body, link)
   for (int l : q.env_links_)
     if (!links_[l].empty()) body_link.emplace_back(figure_.links()[l].body, l);
