@@ -1082,7 +1082,7 @@ bool CollisionWorld::has_geometry(int link) const { return !links_[link].empty()
 const Sphere& CollisionWorld::link_bound(int link) const { return links_[link].bound_B; }
 
 CollisionWorld::Separation CollisionWorld::link_env_separation(const FigureState& state, int link, double any_m,
-                                                                double vertical_m) const {
+                                                                double vertical_m, bool gjk) const {
   const LinkGeometry& g = links_[link];
   const Pose& X_WB = state.X_WB[figure_.links()[link].body];
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
@@ -1126,6 +1126,7 @@ CollisionWorld::Separation CollisionWorld::link_env_separation(const FigureState
     }
     // No face plane of the piece separates (an edge or a face of the link's hull faces it): a plane between
     // the two that GJK finds, with the hull more than the motion in any direction beyond it.
+    if (!separated && !gjk) return Separation::unknown;
     if (!separated && !hulls_apart(g.hull_B, X_WB, piece.mesh_W.vertices, Pose::Identity(), any_m))
       return g.convex ? Separation::within : Separation::unknown;  // within of this piece, whatever the others
   }
@@ -1189,7 +1190,10 @@ bool CollisionWorld::clear_by(const FigureState& state, const CollisionQuery& qu
       return env_->clear_of(c, r) || env_->ball_free(c, r);
     });
     if (spheres_clear) continue;
-    const Separation separation = link_env_separation(state, l, m, std::min(m, margins.vertical_m[l]));
+    // GJK's planes only where the refinement would come next: for the cheaper tiers alone (the cell search's
+    // blocks, segment_free) they cost more than they settle (shipped two_apertures with lazy cells, 27 against
+    // 33 ms).
+    const Separation separation = link_env_separation(state, l, m, std::min(m, margins.vertical_m[l]), refine);
     if (separation == Separation::apart) continue;
     // Refine only as far as needed to decide "farther than m", and only where the hulls could not decide it (a
     // convex link within m of a convex piece is no farther from it: MotionBenchMaker easy 0029's certificate

@@ -278,7 +278,9 @@ class CollisionWorld {
   /// refinement of the clearance can show it farther. `unknown`: otherwise (a non-convex link or piece, a
   /// centre inside a piece).
   enum class Separation { apart, within, unknown };
-  Separation link_env_separation(const FigureState& state, int link, double any_m, double vertical_m) const;
+  /// Without `gjk`, only the face planes are tried (`apart` or `unknown`).
+  Separation link_env_separation(const FigureState& state, int link, double any_m, double vertical_m,
+                                 bool gjk) const;
   bool link_pair_conservative(const FigureState& state, int a, int b) const;
   /// link_pair_conservative's test after the bounds: the smaller link's sphere cover against the larger's field.
   bool link_pair_covers_clear(const FigureState& state, int a, int b) const;

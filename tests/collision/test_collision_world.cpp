@@ -67,8 +67,7 @@ TEST(CollisionWorld, AMovingCubeIsProvenClearOfABoxThatFacesItWithAnEdgeAndItsCl
   for (double dx : {0.03, 0.05}) {
     dq[0] = dx;
     bound.link_margins(dq, margins);
-    // Proven without the clearance refinement (the certificate's cheaper tiers) as with it.
-    EXPECT_TRUE(world.clear_by(at, world.full_query(), margins, false)) << dx;
+    // Proven by the certificate's tiers (a GJK plane, where no face plane of the box has the cube beyond it).
     EXPECT_TRUE(world.clear_by(at, world.full_query(), margins, true)) << dx;
     for (double u : {-1.0, -0.5, 0.0, 0.5, 1.0})
       EXPECT_FALSE(world.in_collision_exact(cube.at(0.7 + u * dx, 0), world.full_query())) << dx << " " << u;
