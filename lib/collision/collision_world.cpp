@@ -891,6 +891,9 @@ DistanceBound CollisionWorld::convex_link_clearance(const FigureState& state, in
   thread_local std::vector<EnvironmentGeometry::PieceHit> hits;
   env_->nearby_pieces(transform_point(X_WB, g.bound_B.center), g.bound_B.radius + inner, hits);
   DistanceBound out{kInf, inner, link, mean_W, mean_closest_W};
+  thread_local std::vector<Vec3> hull_W;  // posed once: each piece's upper bound looks at every vertex
+  hull_W.clear();
+  for (const Vec3& v : g.hull_B) hull_W.push_back(transform_point(X_WB, v));
   double lower = kInf;
   for (const auto& h : hits) {
     const ObstaclePiece& piece = env_->pieces()[h.piece];
@@ -905,8 +908,7 @@ DistanceBound CollisionWorld::convex_link_clearance(const FigureState& state, in
     Vec3 support_W = Vec3::Zero();
     int supporting = 0;
     const double least = normal.dot(at);
-    for (const Vec3& v : g.hull_B) {
-      const Vec3 v_W = transform_point(X_WB, v);
+    for (const Vec3& v_W : hull_W) {
       if (normal.dot(v_W) <= least + 1e-7) {
         support_W += v_W;
         ++supporting;
