@@ -280,6 +280,82 @@ ClearanceRequirements clearance_requirements(const CollisionWorld& world, const 
   return out;
 }
 
+std::vector<DofPart> split_by_links(const WaypointProblem& p, const MotionBound& bound) {
+  const int A = static_cast<int>(p.active.size());
+  std::vector<int> root(A);
+  for (int a = 0; a < A; ++a) root[a] = a;
+  auto find = [&](int a) {
+    while (root[a] != a) a = root[a] = root[root[a]];
+    return a;
+  };
+  const std::vector<int>& links = p.moving.environment_links();
+  std::vector<int> link_dof(links.size(), -1);  // a DOF that moves the link
+  for (size_t l = 0; l < links.size(); ++l)
+    for (int a = 0; a < A; ++a) {
+      if (!(bound.coefficients()(links[l], p.active[a]) > 0)) continue;
+      if (link_dof[l] < 0) link_dof[l] = a;
+      else root[find(a)] = find(link_dof[l]);
+    }
+  std::vector<int> part_of(A, -1);
+  std::vector<DofPart> parts;
+  for (int a = 0; a < A; ++a) {
+    const int r = find(a);
+    if (part_of[r] < 0) {
+      part_of[r] = static_cast<int>(parts.size());
+      parts.emplace_back();
+    }
+    parts[part_of[r]].dofs.push_back(a);
+  }
+  for (size_t l = 0; l < links.size(); ++l)
+    if (link_dof[l] >= 0) parts[part_of[find(link_dof[l])]].links.push_back(links[l]);
+  return parts;
+}
+
+
+namespace {
+
+/// The values of `per_link` (one per environment link of `whole`, in its order) for the environment links of
+/// `part`, in its order. @pre every link of `part` is one of `whole`'s.
+std::vector<double> for_links(const std::vector<double>& per_link, const CollisionQuery& whole, const CollisionQuery& part) {
+  const std::vector<int>& all = whole.environment_links();
+  std::vector<double> out;
+  for (int link : part.environment_links())
+    out.push_back(per_link[std::find(all.begin(), all.end(), link) - all.begin()]);
+  return out;
+}
+
+/// `whole` restricted to the DOFs and links of `part` (its requirements those of its links).
+WaypointProblem restricted(const WaypointProblem& whole, const DofPart& part) {
+  WaypointProblem p;
+  p.certifier = whole.certifier;
+  p.moving = whole.certifier->world().make_query(part.links, {});
+  p.P = whole.P;
+  for (int a : part.dofs) p.active.push_back(whole.active[a]);
+  p.required = for_links(whole.required, whole.moving, p.moving);
+  p.cutoff = whole.cutoff;
+  p.extra = whole.extra;
+  return p;
+}
+
+/// The variables of a problem over all active DOFs (`all` of them) written from those of its part `dofs`
+/// (`part_x`), waypoint by waypoint.
+void scatter(const std::vector<int>& dofs, size_t all, const std::vector<double>& part_x, std::vector<double>& x) {
+  const size_t interior = part_x.size() / std::max<size_t>(1, dofs.size());
+  for (size_t k = 0; k < interior; ++k)
+    for (size_t a = 0; a < dofs.size(); ++a) x[k * all + dofs[a]] = part_x[k * dofs.size() + a];
+}
+
+/// The part `dofs` of the variables x of a problem over `all` active DOFs.
+std::vector<double> gather(const std::vector<int>& dofs, size_t all, const std::vector<double>& x) {
+  const size_t interior = x.size() / std::max<size_t>(1, all);
+  std::vector<double> out(interior * dofs.size());
+  for (size_t k = 0; k < interior; ++k)
+    for (size_t a = 0; a < dofs.size(); ++a) out[k * dofs.size() + a] = x[k * all + dofs[a]];
+  return out;
+}
+
+}  // namespace
+
 SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& trajectory, const SmoothingSettings& s) {
   const auto t0 = std::chrono::steady_clock::now();
   SmoothingResult out;
@@ -387,7 +463,6 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     for (int k = 0; k < m; ++k) v[k] = straight.waypoint(x.data(), k);
     return v;
   };
-  const double first_start_objective = objective_of(wp, wp.P);
   // Whether the figure meets itself at a waypoint or segment midpoint of v. The optimizer sees the
   // environment alone: a straight start whose penalty phase ends so (the bomb robot's gripper through its
   // torso or tracks) stays so, and its segments then fail the certificate.
@@ -401,13 +476,50 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       }
     return false;
   };
-  parallel_for(2, [&](size_t which) {
-    if (which == 0) {
-      out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
-      if (!keeps_least(wp, best) && wp.required != kept) {
-        wp.required = kept;
-        best = start_of(wp);
-        out.nlopt_result = optimize_waypoints(wp, s, lo, hi, best);
+  // Where the active DOFs fall into parts that move disjoint sets of links (Baxter's two arms, a human's two
+  // arms below a still trunk), the problem splits: its objective is a sum over DOFs, and a point's constraint
+  // (its worst link's shortfall) holds exactly where each part's worst link's does. Each part is optimized on
+  // its own, with the same feasible set and optimum: CCSA's dual solve, most of the smoothing time, costs
+  // constraints times variables per evaluation, and the parts run on the cores side by side. Each part's two
+  // starts are as above; the straight start is taken for all parts or for none.
+  const std::vector<DofPart> split = split_by_links(wp, bound);
+  const size_t A = wp.active.size();
+  struct Part {
+    DofPart dofs;
+    WaypointProblem first, straight;
+    std::vector<double> lo, hi, kept, first_x, straight_x;
+    std::string first_result, straight_result;
+    double first_objective = 0;  // at the shortcut path's waypoints
+  };
+  std::vector<Part> parts(split.size());
+  for (size_t c = 0; c < split.size(); ++c) {
+    Part& pt = parts[c];
+    pt.dofs = split[c];
+    pt.first = split.size() == 1 ? wp : restricted(wp, split[c]);
+    pt.straight = pt.first;
+    pt.straight.P = straight.P;
+    pt.kept = split.size() == 1 ? kept : for_links(kept, wp.moving, pt.first.moving);
+    pt.lo = gather(pt.dofs.dofs, A, lo);
+    pt.hi = gather(pt.dofs.dofs, A, hi);
+    pt.first_x = gather(pt.dofs.dofs, A, best);
+    pt.straight_x = gather(pt.dofs.dofs, A, straight_best);
+    pt.first_objective = objective_of(pt.first, pt.first.P);
+  }
+  auto clamped_start = [](const WaypointProblem& p, const std::vector<double>& plo, const std::vector<double>& phi) {
+    std::vector<double> x = variables_of(p, p.P);
+    for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], plo[i], phi[i]);
+    return x;
+  };
+  // Tasks: every part's first start, then every part's straight start (dealt round-robin to the threads, so
+  // that with two parts on two cores each core takes one part's two starts).
+  parallel_for(2 * parts.size(), [&](size_t task) {
+    Part& pt = parts[task % parts.size()];
+    if (task < parts.size()) {
+      pt.first_result = optimize_waypoints(pt.first, s, pt.lo, pt.hi, pt.first_x);
+      if (!keeps_least(pt.first, pt.first_x) && pt.first.required != pt.kept) {
+        pt.first.required = pt.kept;
+        pt.first_x = clamped_start(pt.first, pt.lo, pt.hi);
+        pt.first_result = optimize_waypoints(pt.first, s, pt.lo, pt.hi, pt.first_x);
       }
       return;
     }
@@ -416,35 +528,58 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     // objective kStraightObjectiveRatio times that of the first start's waypoints or more. (On the shipped
     // problems the penalty phase ends at 2 to 5 times the first start's objective where the second phase
     // then goes on to a path as good or better, and at 30 times on human48_two_apertures, where the straight
-    // motion went round the apertures' frames the long way.)
-    PenaltyProblem pp{&straight, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, kPenaltyHopelessAfter,
+    // motion went round the apertures' frames the long way.) The figure meeting itself is checked with the
+    // other parts' DOFs on the straight motion.
+    WaypointProblem& sp = pt.straight;
+    PenaltyProblem pp{&sp, kPenaltyWeight, kPenaltyMargin_m, kPenaltyPatience, kPenaltyHopelessAfter,
                       kPenaltyHopeless_m, {}, {}};
     const bool gradient = s.algorithm == SmoothingSettings::Algorithm::gradient;
-    nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(n));
+    nlopt::opt out_of_collision(gradient ? nlopt::LD_CCSAQ : nlopt::LN_COBYLA, static_cast<unsigned>(sp.vars()));
     if (gradient) bound_ccsa(out_of_collision);
     else out_of_collision.set_initial_step(0.02);
-    out_of_collision.set_lower_bounds(lo);
-    out_of_collision.set_upper_bounds(hi);
+    out_of_collision.set_lower_bounds(pt.lo);
+    out_of_collision.set_upper_bounds(pt.hi);
     out_of_collision.set_min_objective(penalty_callback, &pp);
     out_of_collision.set_maxeval(s.max_evaluations);
     out_of_collision.set_ftol_rel(1e-4);
     double f = 0;
     try {
-      out_of_collision.optimize(straight_best, f);
+      out_of_collision.optimize(pt.straight_x, f);
     } catch (const nlopt::roundoff_limited&) {
     } catch (const std::exception&) {  // forced_stop among them
-      straight_result = "failure";
+      pt.straight_result = "failure";
       return;
     }
-    if (largest_shortfall(straight, straight_best) > kStraightGiveUp_m ||
-        objective_of(straight, straight_path(straight_best)) >= kStraightObjectiveRatio * first_start_objective ||
-        self_collides(straight_path(straight_best))) {
-      straight_result = "failure";
+    std::vector<double> whole_x = straight_best;
+    scatter(pt.dofs.dofs, A, pt.straight_x, whole_x);
+    if (largest_shortfall(sp, pt.straight_x) > kStraightGiveUp_m ||
+        objective_of(sp, straight_path(whole_x)) >= kStraightObjectiveRatio * pt.first_objective ||
+        self_collides(straight_path(whole_x))) {
+      pt.straight_result = "failure";
       return;
     }
-    straight_result = optimize_waypoints(straight, s, lo, hi, straight_best);
+    pt.straight_result = optimize_waypoints(sp, s, pt.lo, pt.hi, pt.straight_x);
   });
-  out.evaluations = wp.evaluations + straight.evaluations;
+  out.evaluations = 0;
+  bool straight_ok = true;
+  for (const Part& pt : parts) {
+    scatter(pt.dofs.dofs, A, pt.first_x, best);
+    scatter(pt.dofs.dofs, A, pt.straight_x, straight_best);
+    out.evaluations += pt.first.evaluations + pt.straight.evaluations;
+    straight_ok = straight_ok && pt.straight_result != "failure" &&
+                  largest_shortfall(pt.straight, pt.straight_x) <= kConstraintTolerance;
+  }
+  // NLopt's return code: the parts', one per part where they differ.
+  auto results = [&](std::string Part::*which) {
+    std::string joined = parts[0].*which;
+    bool same = true;
+    for (const Part& pt : parts) same = same && pt.*which == joined;
+    if (!same)
+      for (size_t c = 1; c < parts.size(); ++c) joined += "/" + parts[c].*which;
+    return joined;
+  };
+  out.nlopt_result = results(&Part::first_result);
+  straight_result = straight_ok ? results(&Part::straight_result) : "failure";
 
   // Re-certification: a segment that fails goes back to its unsmoothed form (its ends back to the input
   // waypoints, which the input's certified segments join), until every segment passes. By the certificate
@@ -498,8 +633,7 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   // (by the certificate, as above; there is no unsmoothed form to go back to).
   if (straight_result != "failure") {
     const Path v = straight_path(straight_best);
-    bool ok = largest_shortfall(straight, straight_best) <= kConstraintTolerance;
-    ok = ok && objective_of(straight, v) < objective_of(wp, result);
+    bool ok = objective_of(straight, v) < objective_of(wp, result);
     std::vector<SegmentCertificate> straight_proven;
     for (int k = 0; ok && k + 1 < m; ++k) {
       straight_proven.push_back(certifier.segment(v[k], v[k + 1]));

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "collision/motion_bound.h"
 #include "collision/path_certificate.h"
 
 namespace anthroplan {
@@ -137,5 +138,18 @@ struct WaypointProblem {
       emit(point++, (1 - u) * waypoint(x, k) + u * waypoint(x, k + 1), {{k, 1 - u}, {k + 1, u}});
   }
 };
+
+/// A part of a waypoint problem's active DOFs and the moving links that only they move: `dofs` index
+/// WaypointProblem::active, `links` are figure links (in the order of WaypointProblem::moving).
+struct DofPart {
+  std::vector<int> dofs;
+  std::vector<int> links;
+};
+
+/// The active DOFs of `p` split into parts that move disjoint sets of its moving links (a link joins the DOFs
+/// that move it, by `bound`'s coefficients): Baxter's two arms are two parts; a figure whose moving base or
+/// trunk moves every link is one. A DOF that moves none of the links is a part of its own. Parts in the order
+/// of their first DOF. The smoother optimizes each part on its own (smoothing.cpp).
+std::vector<DofPart> split_by_links(const WaypointProblem& p, const MotionBound& bound);
 
 }  // namespace anthroplan

@@ -162,6 +162,47 @@ TEST(WaypointProblem, ExtraConstraintPointsLieOnTheirSegmentsWithGradientsThatAg
   EXPECT_GT(compared, 100);
 }
 
+TEST(WaypointProblem, SplitsIntoPartsThatMoveDisjointSetsOfLinks) {
+  // Baxter's arms hang from a torso that does not move: each arm's DOFs move its own links alone, so each arm
+  // is a part of its own. The human's base moves every link: its problem is one part.
+  const Problem baxter = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*baxter.figure, baxter.scene.environment, baxter.scene.allowed);
+  const PathCertifier certifier(world, world.full_query(), 0.01);
+  WaypointProblem wp = waypoint_problem(certifier, {baxter.start, baxter.goal});
+  wp.active.clear();
+  for (int d = 0; d < baxter.figure->dof_count(); ++d) wp.active.push_back(d);
+  const MotionBound bound(world);
+  const std::vector<DofPart> parts = split_by_links(wp, bound);
+  ASSERT_EQ(parts.size(), 2u);
+  std::vector<int> part_of_link(baxter.figure->links().size(), -1);
+  for (size_t c = 0; c < parts.size(); ++c) {
+    ASSERT_EQ(parts[c].dofs.size(), 7u);
+    const std::string side = baxter.figure->dof_names()[wp.active[parts[c].dofs[0]]].substr(0, 5);
+    for (int a : parts[c].dofs) EXPECT_EQ(baxter.figure->dof_names()[wp.active[a]].substr(0, 5), side);
+    EXPECT_FALSE(parts[c].links.empty());
+    for (int l : parts[c].links) {
+      EXPECT_EQ(part_of_link[l], -1);
+      part_of_link[l] = static_cast<int>(c);
+    }
+  }
+  // Every link that an active DOF moves is in the part of that DOF, and in no other.
+  for (int l : wp.moving.environment_links())
+    for (size_t c = 0; c < parts.size(); ++c)
+      for (int a : parts[c].dofs)
+        if (bound.coefficients()(l, wp.active[a]) > 0) {
+          EXPECT_EQ(part_of_link[l], static_cast<int>(c));
+        }
+
+  Planned human("two_apertures");
+  const PathCertifier human_certifier(*human.world, human.world->full_query(), 0.01);
+  WaypointProblem hp = waypoint_problem(human_certifier, human.result.trajectory);
+  hp.active.clear();  // the base among them
+  for (int d = 0; d < human.problem.figure->dof_count(); ++d) hp.active.push_back(d);
+  const std::vector<DofPart> one = split_by_links(hp, MotionBound(*human.world));
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].dofs.size(), hp.active.size());
+}
+
 TEST(Smoothing, TheStraightStartTakesTheDirectWayWhereTheShortcutPathTurnsHalfRound) {
   // bomb_robot_simple: the planner's base path turns the robot half round on its way past a ball, and no
   // shortcut undoes that; the optimizer's straight start, pushed out of the ball, drives past it without
@@ -241,12 +282,13 @@ TEST(Smoothing, ItsOwnCertificateIsOneThatTheWholeCertificateConfirms) {
   EXPECT_GE(own, 6);  // every shipped plan but the straight one smooths to a continuously proven path
 }
 
-TEST(Smoothing, AnOptimizedSegmentThatOnlyTheFullCertificateRefutesGoesBackAndTheRestIsKept) {
-  // MotionBenchMaker bookshelf easy 0004, lazy cells, seed 8: two optimized segments bring the grippers'
-  // fingers together between the points that the quick segment check looks at. Re-certified by that check,
-  // the smoothed path passed, failed the certificate afterwards, and the 20.1 rad planner path was returned;
-  // re-certified by the certificate itself, those segments go back and the rest of the smoothing stands.
-  const Problem p = test::baxter_problem(test::kMbmEasy, 4);
+TEST(Smoothing, AnOptimizedSegmentThatFailsTheCertificateGoesBackAndTheRestIsKept) {
+  // MotionBenchMaker bookshelf easy 0007, lazy cells, seed 8: three optimized segments fail the certificate
+  // (the optimizer sees the environment alone, each arm on its own); they go back to their unsmoothed form and
+  // the rest of the smoothing stands. (Re-certified by the quicker segment check, which may miss a collision
+  // thinner than its grid, easy 0004 with seed 8 had passed, then failed the certificate afterwards, and the
+  // planner's path was returned.)
+  const Problem p = test::baxter_problem(test::kMbmEasy, 7);
   const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
   PlannerSettings ps;
   ps.search.search = GroupSearchSettings::Search::cells;
