@@ -316,7 +316,8 @@ namespace {
 
 /// The values of `per_link` (one per environment link of `whole`, in its order) for the environment links of
 /// `part`, in its order. @pre every link of `part` is one of `whole`'s.
-std::vector<double> for_links(const std::vector<double>& per_link, const CollisionQuery& whole, const CollisionQuery& part) {
+std::vector<double> for_links(const std::vector<double>& per_link, const CollisionQuery& whole,
+                              const CollisionQuery& part) {
   const std::vector<int>& all = whole.environment_links();
   std::vector<double> out;
   for (int link : part.environment_links())
@@ -451,12 +452,13 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       lo[i] = figure.lower(wp.active[a]);
       hi[i] = figure.upper(wp.active[a]);
     }
-  auto start_of = [&](const WaypointProblem& p) {
+  // A problem's variables at its waypoints, within the limits plo..phi.
+  auto clamped_start = [](const WaypointProblem& p, const std::vector<double>& plo, const std::vector<double>& phi) {
     std::vector<double> x = variables_of(p, p.P);
-    for (int i = 0; i < n; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+    for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], plo[i], phi[i]);
     return x;
   };
-  std::vector<double> best = start_of(wp), straight_best = start_of(straight);
+  std::vector<double> best = clamped_start(wp, lo, hi), straight_best = clamped_start(straight, lo, hi);
   std::string straight_result;
   auto straight_path = [&](const std::vector<double>& x) {
     Path v(m);
@@ -505,11 +507,6 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
     pt.straight_x = gather(pt.dofs.dofs, A, straight_best);
     pt.first_objective = objective_of(pt.first, pt.first.P);
   }
-  auto clamped_start = [](const WaypointProblem& p, const std::vector<double>& plo, const std::vector<double>& phi) {
-    std::vector<double> x = variables_of(p, p.P);
-    for (size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], plo[i], phi[i]);
-    return x;
-  };
   // Tasks: every part's first start, then every part's straight start (dealt round-robin to the threads, so
   // that with two parts on two cores each core takes one part's two starts).
   parallel_for(2 * parts.size(), [&](size_t task) {

@@ -42,7 +42,9 @@ struct SmoothingResult {
   int partial_shortcuts = 0;       ///< partial (one-joint) shortcuts taken
   int evaluations = 0;             ///< NLopt objective evaluations (both starts)
   int reverted_segments = 0;       ///< optimized segments that failed certification and went back
-  std::string nlopt_result;        ///< NLopt's return code, when it ran (of the start that gave the path)
+  /// NLopt's return code, when it ran (of the start that gave the path; where the problem was optimized in parts
+  /// whose codes differ, each part's, "/" between).
+  std::string nlopt_result;
   /// The path came from the optimizer's straight start (the straight motion from the first point to the last,
   /// pushed out of the obstacles) rather than from the shortcut path's waypoints.
   bool straight_start = false;
