@@ -27,11 +27,13 @@ double min_along(const std::vector<Vec3>& points, const Pose& X, const Vec3& n_W
   return m + n_W.dot(X.translation());
 }
 
-/// The origin lies on d's side of plane (a, b, c), farther than `margin` from it.
+/// The origin lies on d's side of plane (a, b, c), farther than `margin` from it and nearer than d. (Without
+/// the last, four points that lie in one plane (GJK's simplex can flatten so) passed by the sign of d's side,
+/// which is then rounding: the bomb robot's torso and gripper, 44 um apart, were "proven" to overlap.)
 bool origin_beside(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, double margin) {
   const Vec3 n = (b - a).cross(c - a);
   const double side = n.dot(d - a), origin = n.dot(-a);
-  return side * origin > 0 && std::abs(origin) > margin * n.norm();
+  return side * origin > 0 && std::abs(origin) > margin * n.norm() && std::abs(side) > std::abs(origin);
 }
 
 }  // namespace

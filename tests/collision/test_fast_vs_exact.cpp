@@ -108,5 +108,39 @@ TEST(FastVersusExact, HumanInClutterNeverCallsACollisionFree) {
   EXPECT_GE(total, 20000);
 }
 
+TEST(FastVersusExact, TheBombRobotInTwoScenesNeverCallsACollisionFree) {
+  long total = 0, disagreements = 0;
+  for (const std::string name : {"problems/bomb_robot_clutter.yaml", "generated/bomb_aperture-medium/0001.yaml"}) {
+    const Problem p = load_problem(test::kData + "/" + name);
+    const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+    const Tally t = sweep(world, 10000, 400, 400 + total);
+    expect_conservative_and_agreeing(t, "bomb_robot.urdf, " + name);
+    total += t.configurations;
+    disagreements += t.disagreements;
+  }
+  EXPECT_GE(total, 20000);
+  EXPECT_EQ(disagreements, 0);
+}
+
+TEST(FastVersusExact, TheBombRobotsGripperBesideItsTorsoIsFreeByBoth) {
+  // A smoothed path's configuration on generated bomb_aperture 0001 (seed 10, the region search): the left
+  // gripper 44 um from the torso, both boxes. The hulls' overlap proof had flattened into a plane
+  // (HullSeparation.BoxesWhoseSimplexFlattensAreNotProvenToOverlap) and the fast check said collision: the
+  // smoothed path failed its certificate with no contact to name, and the planner's path was kept.
+  const Problem p = load_problem(test::kData + "/generated/bomb_aperture-medium/0001.yaml");
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  const std::vector<double> v{-0.67118068426316624, 0.014672629234928748, 0.058174516258662018, 0, 0, 0,
+                              0.69504003138294446,  0.060291403775917324, -0.0090914584947131543,
+                              0.31838399727761213,  -0.089419406888287117, 0.8497257692147735,
+                              -0.20589337388888962, 0.65458366084137776, 0.12296215358338161,
+                              0.084483440023629064, 0.4047390089588358,  0.070479953210389482,
+                              0.82073808931560266,  -0.15777491449137679, 0, 0};
+  ASSERT_EQ(static_cast<int>(v.size()), p.figure->dof_count());
+  FigureState state;
+  forward_kinematics(*p.figure, Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())), state);
+  EXPECT_FALSE(world.in_collision_exact(state, world.full_query()));
+  EXPECT_FALSE(world.in_collision(state, world.full_query()));
+}
+
 }  // namespace
 }  // namespace anthroplan
