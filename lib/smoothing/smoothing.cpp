@@ -10,6 +10,7 @@
 
 #include "collision/motion_bound.h"
 #include "core/parallel.h"
+#include "planner/local_repair.h"
 #include "smoothing/waypoint_problem.h"
 
 namespace anthroplan {
@@ -141,6 +142,9 @@ constexpr int kPenaltyHopelessAfter = 10;
 constexpr double kPenaltyHopeless_m = 0.1;
 constexpr double kStraightGiveUp_m = 0.01;
 constexpr double kStraightObjectiveRatio = 10;
+/// Local repairs of the shortcut path's segments that the certificate refutes, at most (each followed by the
+/// certificate of the whole).
+constexpr int kShortcutRepairs = 4;
 
 /// The variables of `p` at the interior waypoints of `path` (as many points as p.P).
 std::vector<double> variables_of(const WaypointProblem& p, const Path& path) {
@@ -617,12 +621,12 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
   }
   Path result(m);
   for (int k = 0; k < m; ++k) result[k] = reverted[k] ? wp.P[k] : w[k];
-  // The shortcut path's segments were checked by segment_free, which proves nothing: certified here (while
-  // every segment so far is proven continuous; else the caller certifies the whole).
-  bool all_continuous = true;
-  for (int k = 0; k + 1 < m && all_continuous; ++k) {
+  // The shortcut path's segments were checked by segment_free, which proves nothing: certified here.
+  bool all_continuous = true, all_free = true;
+  for (int k = 0; k + 1 < m; ++k) {
     if (!proven[k].free) proven[k] = certifier.segment(result[k], result[k + 1]);
-    all_continuous = proven[k].free && proven[k].continuous;
+    all_free = all_free && proven[k].free;
+    all_continuous = all_continuous && proven[k].free && proven[k].continuous;
   }
 
   // The straight start's waypoints, taken only when the optimizer ended where every constraint holds, at a
@@ -643,7 +647,27 @@ SmoothingResult smooth_trajectory(const PathCertifier& certifier, const Path& tr
       return finish(v, straight_proven);
     }
   }
-  return finish(result, all_continuous ? proven : std::vector<SegmentCertificate>{});
+  if (all_free) return finish(result, all_continuous ? proven : std::vector<SegmentCertificate>{});
+  // A segment of the shortcut path that the certificate refutes (segment_free, which took the shortcut, may
+  // miss a collision thinner than its grid: MotionBenchMaker easy 0001 with lazy cells and seed 8, a gripper's
+  // finger through the other's) has no unsmoothed form to go back to. It is repaired as the planner repairs
+  // its trajectories (planner/local_repair.h), and the whole certified again, a few times at most; where that
+  // fails, the input is returned as it was. (Before, the smoothed path failed its certificate afterwards and the
+  // planner's path was kept, "rejected".)
+  Path repaired = resample_path(result, s.max_point_step);
+  const std::vector<char> every_dof(static_cast<size_t>(figure.dof_count()), 1);
+  Rng repair_rng(s.seed);
+  for (int attempt = 0; attempt < kShortcutRepairs; ++attempt) {
+    const TrajectoryCertificate c = certify_trajectory(certifier, repaired);
+    if (c.certified) {
+      out.repaired_segments = attempt;
+      return finish(repaired, c.continuous ? c.segments : std::vector<SegmentCertificate>{});
+    }
+    if (!repair_segment(certifier, repaired, c.failed_segment, every_dof, RepairSettings{}, repair_rng)) break;
+  }
+  out.trajectory = trajectory;
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
 }
 
 }  // namespace anthroplan

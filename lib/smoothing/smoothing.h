@@ -42,6 +42,7 @@ struct SmoothingResult {
   int partial_shortcuts = 0;       ///< partial (one-joint) shortcuts taken
   int evaluations = 0;             ///< NLopt objective evaluations (both starts)
   int reverted_segments = 0;       ///< optimized segments that failed certification and went back
+  int repaired_segments = 0;       ///< shortcut segments that failed certification and were repaired locally
   /// NLopt's return code, when it ran (of the start that gave the path; where the problem was optimized in parts
   /// whose codes differ, each part's, "/" between).
   std::string nlopt_result;

@@ -305,6 +305,29 @@ TEST(Smoothing, AnOptimizedSegmentThatFailsTheCertificateGoesBackAndTheRestIsKep
   EXPECT_LT(r.metrics.length_rad, 0.5 * r.raw_metrics.length_rad);
 }
 
+TEST(Smoothing, AShortcutSegmentThatFailsTheCertificateIsRepairedAndTheSmoothingStands) {
+  // MotionBenchMaker bookshelf easy 0001, lazy cells, seed 8: a segment of the shortcut path (taken by the
+  // quicker segment check) has the right gripper's finger through the left one's, which the certificate finds
+  // when the smoothed path's segments are certified. It has no unsmoothed form to go back to; before, the
+  // smoothed path failed its certificate and the planner's 77 rad path was returned. It is repaired locally.
+  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
+  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
+  PlannerSettings ps;
+  ps.search.search = GroupSearchSettings::Search::cells;
+  ps.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+  ps.seed = 8;
+  const PlanResult r = plan(p, ps, world);
+  ASSERT_EQ(r.status, "solved") << r.failure_reason;
+  const PathCertifier certifier(world, world.full_query(), ps.certify_step);
+  SmoothingSettings s;
+  s.seed = 8;
+  const SmoothingResult out = smooth_trajectory(certifier, r.trajectory, s);
+  EXPECT_GT(out.repaired_segments, 0);
+  EXPECT_TRUE(certify_trajectory(certifier, out.trajectory).certified);
+  EXPECT_LT(path_length(out.trajectory), 0.5 * path_length(r.trajectory));
+  for (const Eigen::VectorXd& q : out.trajectory) EXPECT_TRUE(p.figure->within_limits(q, 1e-9));
+}
+
 TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
   // These plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
   // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance (up to
