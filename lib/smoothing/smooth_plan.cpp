@@ -30,8 +30,9 @@ void apply_smoother(const CollisionWorld& world, double certify_step, const std:
   // The whole time counts the smoothing and its certificate, whether the smoothed path is kept or not; measuring
   // the path it returns is not part of it.
   r.time_total_s += s.time_s + certify_s;
-  if (!c.certified) {  // keep the planner's certified trajectory
+  if (!c.certified) {  // keep the planner's certified trajectory (its metrics are the raw path's)
     r.smoothing += " (rejected: " + c.contact + ")";
+    r.raw_metrics = r.metrics;
     return;
   }
   r.raw_metrics = r.metrics;

@@ -328,6 +328,25 @@ TEST(Smoothing, AShortcutSegmentThatFailsTheCertificateIsRepairedAndTheSmoothing
   for (const Eigen::VectorXd& q : out.trajectory) EXPECT_TRUE(p.figure->within_limits(q, 1e-9));
 }
 
+TEST(Smoothing, ASmoothedPathThatFailsItsCertificateIsRejectedAndThePlannersPathKeepsItsMetrics) {
+  // A smoother that returns the straight motion through two_apertures' wall: the certificate refutes it, the
+  // planner's trajectory stays, and the record's raw metrics are that trajectory's (they were left empty).
+  Planned p("two_apertures");
+  ASSERT_EQ(p.result.status, "solved");
+  PlanResult r = p.result;
+  apply_smoother(*p.world, 0.01, "straight",
+                 [](const PathCertifier&, const std::vector<Eigen::VectorXd>& t) {
+                   SmoothingResult out;
+                   out.trajectory = resample_path({t.front(), t.back()}, 0.05);
+                   return out;
+                 },
+                 r);
+  EXPECT_EQ(r.smoothing.rfind("straight (rejected: ", 0), 0u) << r.smoothing;
+  EXPECT_EQ(r.trajectory, p.result.trajectory);
+  EXPECT_EQ(r.raw_metrics.length_rad, r.metrics.length_rad);
+  EXPECT_GT(r.raw_metrics.length_rad, 0);
+}
+
 TEST(Smoothing, PushesLinksThatRanNearerThanTheEndsAwayToTheEndsClearance) {
   // These plans run nearer an obstacle (a doorway's frame, an aperture's) than their start and goal lie to
   // anything (a track's or a foot's 1 cm over the floor): the smoothed path keeps the ends' clearance (up to
