@@ -178,6 +178,7 @@ bool clear_by_ball_or_field(const EnvironmentGeometry& field, const Vec3& c, dou
 struct CollisionWorld::LinkGeometry {
   std::vector<TriangleMesh> polyhedra_B;  // circumscribing polyhedra in the body frame
   std::vector<char> closed;
+  std::vector<char> convex_pieces;        // per polyhedron: TriangleMesh::is_convex (which implies closed)
   SphereCover cover_B;                    // of the polyhedra
   Sphere bound_B;                         // holds every polyhedron
   std::vector<Vec3> probes_B;             // points of the solid link (vertices, centroids of convex pieces)
@@ -225,20 +226,25 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
       TriangleMesh poly_S = circumscribing_polyhedron(ps.shape);
       // A link mesh that does not bound a solid (cracks, holes) is replaced by its convex hull, which holds it:
       // links are solids (FORMATS.md), and the hull keeps "free" true for the mesh.
-      if (ps.shape.type == ShapeType::mesh && !poly_S.is_closed()) {
+      bool closed = poly_S.is_closed();
+      if (ps.shape.type == ShapeType::mesh && !closed) {
         TriangleMesh hull = convex_hull(poly_S.vertices);
-        if (!hull.triangles.empty()) poly_S = std::move(hull);  // a flat mesh stays as it is: no solid
+        if (!hull.triangles.empty()) {  // a flat mesh stays as it is: no solid
+          poly_S = std::move(hull);
+          closed = poly_S.is_closed();
+        }
       }
       const Pose X_BS = links[l].X_BL * ps.X_FS;
-      const bool closed = poly_S.is_closed();
       g.polyhedra_B.push_back(poly_S.transformed(X_BS));
       g.closed.push_back(closed);
+      // Tested once here: the probes below and the link's own field (link_field) take it as it is.
+      g.convex_pieces.push_back(closed && g.polyhedra_B.back().is_convex());
       g.cover_B.append(sphere_cover(ps.shape, poly_S, closed), X_BS);
       points.insert(points.end(), g.polyhedra_B.back().vertices.begin(), g.polyhedra_B.back().vertices.end());
     }
     if (points.empty()) continue;
     g.bound_B = bounding_sphere(points);
-    g.convex = g.polyhedra_B.size() == 1 && g.closed[0] && g.polyhedra_B[0].is_convex();
+    g.convex = g.polyhedra_B.size() == 1 && g.convex_pieces[0];
     // Only the hull's vertices are used (support points): any points that hold them and lie in the hull serve.
     if (g.convex) {
       g.hull_B = g.polyhedra_B[0].vertices;
@@ -263,10 +269,11 @@ CollisionWorld::CollisionWorld(const Figure& figure, const Environment& environm
       g.hull_B = convex_hull(points).vertices;
       if (g.hull_B.empty()) g.hull_B = points;  // all in one plane
     }
-    for (const auto& m : g.polyhedra_B) {
+    for (size_t i = 0; i < g.polyhedra_B.size(); ++i) {
+      const TriangleMesh& m = g.polyhedra_B[i];
       const size_t stride = std::max<size_t>(1, m.vertices.size() / 8);
       for (size_t k = 0; k < m.vertices.size(); k += stride) g.probes_B.push_back(m.vertices[k]);
-      if (m.is_convex()) {  // its centroid is inside
+      if (g.convex_pieces[i]) {  // its centroid is inside
         Vec3 c = Vec3::Zero();
         for (const Vec3& v : m.vertices) c += v;
         g.probes_B.push_back(c / static_cast<double>(m.vertices.size()));
@@ -422,7 +429,8 @@ CollisionQuery CollisionWorld::make_query(std::vector<int> environment_links,
 namespace {
 
 /// A distance field of shapes placed in one body frame: 1 cm nodes, 10 cm margin and cap.
-std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, std::vector<PlacedShape> shapes) {
+std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, std::vector<PlacedShape> shapes,
+                                               const std::vector<char>& convex) {
   Environment own;
   own.obstacles.push_back({name, std::move(shapes)});
   DistanceFieldSettings settings;
@@ -430,7 +438,7 @@ std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, std::vec
   settings.margin_m = 0.1;
   settings.cap_m = 0.1;
   settings.max_nodes = 1'000'000;
-  return std::make_unique<EnvironmentGeometry>(own, settings);
+  return std::make_unique<EnvironmentGeometry>(own, settings, convex);
 }
 
 }  // namespace
@@ -438,10 +446,12 @@ std::unique_ptr<EnvironmentGeometry> own_field(const std::string& name, std::vec
 /// The very polyhedra the exact test uses (hulls included), in the body frame: boxes and cylinders as
 /// themselves (the field computes their distances in closed form and builds the same polyhedra), other shapes
 /// as their polyhedra.
-void CollisionWorld::append_body_frame_shapes(int link, std::vector<PlacedShape>& out) const {
+void CollisionWorld::append_body_frame_shapes(int link, std::vector<PlacedShape>& out,
+                                              std::vector<char>& convex) const {
   const Link& l = figure_.links()[link];
   for (size_t i = 0; i < l.collision.size(); ++i) {
     const PlacedShape& ps = l.collision[i];
+    convex.push_back(links_[link].convex_pieces[i]);  // the polyhedron the field builds from what follows
     if (ps.shape.type == ShapeType::box || ps.shape.type == ShapeType::cylinder)
       out.push_back({ps.shape, l.X_BL * ps.X_FS});
     else
@@ -461,8 +471,9 @@ const EnvironmentGeometry& CollisionWorld::link_field(int link) const {
   LinkField& f = link_fields_[link];
   std::call_once(f.once, [&] {
     std::vector<PlacedShape> shapes;
-    append_body_frame_shapes(link, shapes);
-    f.geometry = own_field(figure_.links()[link].name, std::move(shapes));
+    std::vector<char> convex;
+    append_body_frame_shapes(link, shapes, convex);
+    f.geometry = own_field(figure_.links()[link].name, std::move(shapes), convex);
   });
   return *f.geometry;
 }
@@ -473,8 +484,9 @@ const EnvironmentGeometry& CollisionWorld::body_field(int body) const {
   LinkField& f = body_fields_[body];
   std::call_once(f.once, [&] {
     std::vector<PlacedShape> shapes;
-    for (int l : figure_.bodies()[body].links) append_body_frame_shapes(l, shapes);
-    f.geometry = own_field("body " + std::to_string(body), std::move(shapes));
+    std::vector<char> convex;
+    for (int l : figure_.bodies()[body].links) append_body_frame_shapes(l, shapes, convex);
+    f.geometry = own_field("body " + std::to_string(body), std::move(shapes), convex);
   });
   return *f.geometry;
 }

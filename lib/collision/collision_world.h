@@ -246,8 +246,9 @@ class CollisionWorld {
  private:
   struct LinkGeometry;
   struct LinkField;
-  /// A link's collision shapes in its body frame, as its own fields take them.
-  void append_body_frame_shapes(int link, std::vector<PlacedShape>& out) const;
+  /// A link's collision shapes in its body frame, as its own fields take them, and per shape whether the
+  /// polyhedron the field builds of it is convex (known from construction).
+  void append_body_frame_shapes(int link, std::vector<PlacedShape>& out, std::vector<char>& convex) const;
   /// The signed distance field of a link's own polyhedra, in its body frame (built on first use).
   const EnvironmentGeometry& link_field(int link) const;
   /// The same for all links of a body.

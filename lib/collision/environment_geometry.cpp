@@ -218,8 +218,10 @@ struct EnvironmentGeometry::Field {
   size_t chunk_used = 0;
 };
 
-EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings)
+EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings,
+                                         const std::vector<char>& convex)
     : settings_(settings), embree_(std::make_unique<Embree>()) {
+  size_t shape = 0;
   for (size_t o = 0; o < environment.obstacles.size(); ++o)
     for (const PlacedShape& s : environment.obstacles[o].shapes) {
       ObstaclePiece piece;
@@ -227,7 +229,8 @@ EnvironmentGeometry::EnvironmentGeometry(const Environment& environment, const D
       piece.mesh_W = circumscribing_polyhedron(s.shape).transformed(s.X_FS);
       // (A convex mesh in the sense of is_convex, every edge paired and every vertex behind every face, bounds
       // a solid: the exact mesh would call it closed.)
-      piece.convex = piece.mesh_W.is_convex();
+      piece.convex = convex.empty() ? piece.mesh_W.is_convex() : convex[shape] != 0;
+      ++shape;
       if (piece.convex) piece.planes = face_planes(piece.mesh_W);
       piece.bounds = piece.mesh_W.bounds();
       piece.box_centre = s.X_FS.translation();

@@ -53,7 +53,12 @@ struct ObstaclePiece {
 
 class EnvironmentGeometry {
  public:
-  EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings = {});
+  /// `convex`, when not empty, holds per shape (every obstacle's shapes, in order) whether its circumscribing
+  /// polyhedron, placed, is convex (TriangleMesh::is_convex): known to the caller, it is not tested again (a
+  /// link's own field: the collision world tested its polyhedra). @pre empty or one entry per shape, each the
+  /// value is_convex gives.
+  EnvironmentGeometry(const Environment& environment, const DistanceFieldSettings& settings = {},
+                      const std::vector<char>& convex = {});
   ~EnvironmentGeometry();
   EnvironmentGeometry(const EnvironmentGeometry&) = delete;
   EnvironmentGeometry& operator=(const EnvironmentGeometry&) = delete;
