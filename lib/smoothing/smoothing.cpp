@@ -315,7 +315,6 @@ std::vector<DofPart> split_by_links(const WaypointProblem& p, const MotionBound&
   return parts;
 }
 
-
 namespace {
 
 /// The values of `per_link` (one per environment link of `whole`, in its order) for the environment links of
