@@ -24,6 +24,21 @@ struct Planned {
   }
 };
 
+/// A MotionBenchMaker Baxter problem (bookshelf easy `n`) planned with lazy cells and `seed`.
+struct PlannedBaxter {
+  Problem problem;
+  std::unique_ptr<CollisionWorld> world;
+  PlannerSettings settings;
+  PlanResult result;
+  PlannedBaxter(int n, uint64_t seed) : problem(test::baxter_problem(test::kMbmEasy, n)) {
+    world = std::make_unique<CollisionWorld>(*problem.figure, problem.scene.environment, problem.scene.allowed);
+    settings.search.search = GroupSearchSettings::Search::cells;
+    settings.search.evaluation = GroupSearchSettings::Evaluation::lazy;
+    settings.seed = seed;
+    result = plan(problem, settings, *world);
+  }
+};
+
 /// A waypoint problem over the planner's trajectory, every DOF that moves active, all links required to keep
 /// 5 cm.
 WaypointProblem waypoint_problem(const PathCertifier& certifier, const std::vector<Eigen::VectorXd>& path) {
@@ -288,17 +303,12 @@ TEST(Smoothing, AnOptimizedSegmentThatFailsTheCertificateGoesBackAndTheRestIsKep
   // the rest of the smoothing stands. (Re-certified by the quicker segment check, which may miss a collision
   // thinner than its grid, easy 0004 with seed 8 had passed, then failed the certificate afterwards, and the
   // planner's path was returned.)
-  const Problem p = test::baxter_problem(test::kMbmEasy, 7);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  PlannerSettings ps;
-  ps.search.search = GroupSearchSettings::Search::cells;
-  ps.search.evaluation = GroupSearchSettings::Evaluation::lazy;
-  ps.seed = 8;
-  PlanResult r = plan(p, ps, world);
+  PlannedBaxter b(7, 8);
+  PlanResult& r = b.result;
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
   SmoothingSettings s;
   s.seed = 8;
-  smooth_plan(world, ps.certify_step, s, r);
+  smooth_plan(*b.world, b.settings.certify_step, s, r);
   EXPECT_EQ(r.smoothing, "nlopt");  // not "nlopt (rejected: ...)"
   EXPECT_TRUE(r.certified);
   EXPECT_GT(r.smoothing_reverted, 0);
@@ -310,22 +320,17 @@ TEST(Smoothing, AShortcutSegmentThatFailsTheCertificateIsRepairedAndTheSmoothing
   // quicker segment check) has the right gripper's finger through the left one's, which the certificate finds
   // when the smoothed path's segments are certified. It has no unsmoothed form to go back to; before, the
   // smoothed path failed its certificate and the planner's 77 rad path was returned. It is repaired locally.
-  const Problem p = test::baxter_problem(test::kMbmEasy, 1);
-  const CollisionWorld world(*p.figure, p.scene.environment, p.scene.allowed);
-  PlannerSettings ps;
-  ps.search.search = GroupSearchSettings::Search::cells;
-  ps.search.evaluation = GroupSearchSettings::Evaluation::lazy;
-  ps.seed = 8;
-  const PlanResult r = plan(p, ps, world);
+  const PlannedBaxter b(1, 8);
+  const PlanResult& r = b.result;
   ASSERT_EQ(r.status, "solved") << r.failure_reason;
-  const PathCertifier certifier(world, world.full_query(), ps.certify_step);
+  const PathCertifier certifier(*b.world, b.world->full_query(), b.settings.certify_step);
   SmoothingSettings s;
   s.seed = 8;
   const SmoothingResult out = smooth_trajectory(certifier, r.trajectory, s);
   EXPECT_GT(out.repaired_segments, 0);
   EXPECT_TRUE(certify_trajectory(certifier, out.trajectory).certified);
   EXPECT_LT(path_length(out.trajectory), 0.5 * path_length(r.trajectory));
-  for (const Eigen::VectorXd& q : out.trajectory) EXPECT_TRUE(p.figure->within_limits(q, 1e-9));
+  for (const Eigen::VectorXd& q : out.trajectory) EXPECT_TRUE(b.problem.figure->within_limits(q, 1e-9));
 }
 
 TEST(Smoothing, ASmoothedPathThatFailsItsCertificateIsRejectedAndThePlannersPathKeepsItsMetrics) {
